@@ -13,6 +13,7 @@ pub mod analysis;
 pub mod cli;
 pub mod contact_table;
 pub mod error;
+pub mod plant;
 pub mod track_analysis;
 pub mod wagon_analysis;
 

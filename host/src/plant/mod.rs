@@ -1,0 +1,86 @@
+//! The seam between the CLI and core: a [`Plant`] is any [`Simulation`] size behind one
+//! object-safe trait, so `run`, `sweep`, `hil` and `budget` need not be generic over the
+//! mode count. One virtual call per step costs nothing next to the step (~6 µs).
+
+use railslip_core::contact::table::ContactTable;
+use railslip_core::sim::{Command, ConfigError, SimParams, Simulation, StepError, StepOutput};
+
+/// Mode counts per rail field the host builds (each is one monomorphised [`Simulation`]).
+/// The window has 30 bays (29 sleepers) in every size.
+pub const MODE_COUNTS: [usize; 4] = [16, 32, 64, 128];
+
+/// A running simulation, whatever its size.
+pub trait Plant: Send {
+    /// Advances one step. See [`Simulation::step`].
+    ///
+    /// # Errors
+    ///
+    /// The [`StepError`] that ended the run.
+    fn step(&mut self) -> Result<&StepOutput, StepError>;
+    /// The last step's output.
+    fn output(&self) -> &StepOutput;
+    /// Applies a command before the next step.
+    fn apply(&mut self, command: Command);
+    /// Back to the start state.
+    fn reset(&mut self);
+    /// The FNV-1a hash of the full state.
+    fn state_hash(&self) -> u64;
+    /// Static wheel loads, N (the divisor of the creep force factor).
+    fn static_wheel_loads_n(&self) -> &[f64; 8];
+    /// The parameters at construction.
+    fn params(&self) -> &SimParams;
+    /// Modes per rail field.
+    fn modes(&self) -> usize;
+}
+
+impl<const M: usize, const S: usize> Plant for Simulation<M, S> {
+    fn step(&mut self) -> Result<&StepOutput, StepError> {
+        Simulation::step(self)
+    }
+    fn output(&self) -> &StepOutput {
+        Simulation::output(self)
+    }
+    fn apply(&mut self, command: Command) {
+        Simulation::apply(self, command);
+    }
+    fn reset(&mut self) {
+        Simulation::reset(self);
+    }
+    fn state_hash(&self) -> u64 {
+        Simulation::state_hash(self)
+    }
+    fn static_wheel_loads_n(&self) -> &[f64; 8] {
+        Simulation::static_wheel_loads_n(self)
+    }
+    fn params(&self) -> &SimParams {
+        Simulation::params(self)
+    }
+    fn modes(&self) -> usize {
+        M
+    }
+}
+
+/// Builds a boxed plant with `modes` modes per field (one of [`MODE_COUNTS`]).
+///
+/// # Errors
+///
+/// [`ConfigError`] from [`Simulation::new`]; `None` if `modes` is not a built size.
+pub fn build(
+    modes: usize,
+    params: SimParams,
+    table: &ContactTable,
+) -> Option<Result<Box<dyn Plant>, ConfigError>> {
+    fn boxed<const M: usize>(
+        p: SimParams,
+        t: &ContactTable,
+    ) -> Result<Box<dyn Plant>, ConfigError> {
+        Ok(Box::new(Simulation::<M, 29>::new(p, t)?))
+    }
+    Some(match modes {
+        16 => boxed::<16>(params, table),
+        32 => boxed::<32>(params, table),
+        64 => boxed::<64>(params, table),
+        128 => boxed::<128>(params, table),
+        _ => return None,
+    })
+}
