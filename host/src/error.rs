@@ -14,9 +14,30 @@ pub enum HostError {
     /// A profile file could not be read or is malformed.
     #[error("{0}")]
     Profile(#[from] ProfileError),
+    /// A scenario file or name that is malformed, unknown or out of range.
+    #[error("{0}")]
+    Scenario(#[from] crate::scenario::ScenarioError),
     /// A command-line value that is well-formed but unusable.
     #[error("{0}")]
     Usage(String),
+    /// A snapshot file that cannot be read or resumed (`railslip run --resume`).
+    #[error("{0}")]
+    SnapshotFile(#[from] crate::snapshot_file::SnapshotFileError),
+    /// A figure could not be drawn (its series do not fit together, or plotters failed).
+    #[error("{0}")]
+    Plot(#[from] crate::plots::PlotError),
+    /// A simulation stopped with a fault (divergence) in the middle of a run.
+    #[error("scenario {scenario}: the simulation stopped: {message}")]
+    Simulation {
+        /// The scenario.
+        scenario: String,
+        /// The fault, the step and the station.
+        message: String,
+    },
+    /// The CAN plant, the rig peer or the log decoder failed (`railslip hil`, `rig`,
+    /// `decode`).
+    #[error("{0}")]
+    Hil(#[from] crate::hil::HilError),
     /// An output could not be written.
     #[error("cannot write {path}: {source}")]
     Write {
@@ -31,8 +52,13 @@ impl HostError {
     /// The process exit code for this error: 2 for bad input, 1 for failures to write.
     pub fn exit_code(&self) -> u8 {
         match self {
-            Self::Param(_) | Self::Profile(_) | Self::Usage(_) => 2,
-            Self::Write { .. } => 1,
+            Self::Param(_)
+            | Self::Profile(_)
+            | Self::Scenario(_)
+            | Self::Usage(_)
+            | Self::SnapshotFile(_) => 2,
+            Self::Write { .. } | Self::Plot(_) | Self::Simulation { .. } => 1,
+            Self::Hil(e) => e.exit_code(),
         }
     }
 }

@@ -13,7 +13,13 @@ pub mod analysis;
 pub mod cli;
 pub mod contact_table;
 pub mod error;
+pub mod hil;
 pub mod plant;
+pub mod plots;
+pub mod run;
+pub mod scenario;
+pub mod snapshot_file;
+pub mod sweep;
 pub mod track_analysis;
 pub mod wagon_analysis;
 

@@ -17,3 +17,5 @@ mod kalker_table;
 pub mod saturation;
 pub mod stick_slip;
 pub mod table;
+#[cfg(feature = "serde")]
+mod table_serde;

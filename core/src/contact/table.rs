@@ -68,10 +68,11 @@
 //!
 //! `size_of::<ContactTable>()` is 43 800 bytes on 64-bit and 32-bit targets alike (two
 //! wheels × 161 nodes × 128 bytes, i.e. two optional points of seven `f64`, plus 161 poses
-//! of 16 bytes and the grid): small enough for a `static` in flash on a Cortex-M4. There is no
-//! serde derive on the table itself: serde's array support stops at 32 elements, and the
-//! host serialises its own view of the table. The small types derive serde and defmt
-//! behind the crate's features.
+//! of 16 bytes and the grid): small enough for a `static` in flash on a Cortex-M4. serde's
+//! array support stops at 32 elements, so the table's serde impls are written by hand
+//! (`table_serde.rs`, behind the `serde` feature): a tuple of the grid, the nodes and the
+//! poses, validated by [`ContactTable::new`] when read. The small types derive serde and
+//! defmt behind the crate's features.
 //!
 //! # Example
 //!

@@ -107,6 +107,7 @@ impl From<TableError> for ConfigError {
 
 /// What diverged.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Divergence {
     /// A wagon state variable became NaN or infinite.
@@ -137,6 +138,7 @@ pub enum Divergence {
 
 /// Divergence detected in a step. The simulation is faulted until `reset`.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct StepError {
     /// The step (counter value) in which it was detected.

@@ -20,6 +20,12 @@
 //! 6. **guard**: NaN, infinity or runaway penetration ends the run with a [`StepError`];
 //! 7. **write_output**.
 //!
+//! ## State, hash and snapshot
+//!
+//! Everything that evolves is in [`State`], the track's [`TrackState`] and the fault;
+//! [`Simulation::state_hash`] hashes it and, with the `serde` feature, `snapshot()` and
+//! `restore()` (module `snapshot`) write and read it.
+//!
 //! ## The integrator
 //!
 //! The paper's "modified Newmark-β" is read as average-acceleration Newmark (β = ¼, γ = ½)
@@ -47,6 +53,8 @@ mod error;
 mod hash;
 mod output;
 mod params;
+#[cfg(feature = "serde")]
+pub mod snapshot;
 mod state;
 mod step;
 mod wheel_contact;
@@ -57,6 +65,8 @@ pub use self::error::{ConfigError, Divergence, StepError};
 pub use self::hash::StateHasher;
 pub use self::output::{StepOutput, WHEELS, WheelOutput};
 pub use self::params::{DEFAULT_STEP_S, SPEED_RANGE_MPS, STEP_RANGE_S, SimParams};
+#[cfg(feature = "serde")]
+pub use self::snapshot::SnapshotError;
 pub use self::state::State;
 pub use self::step::MAX_PENETRATION_M;
 pub use self::wheel_contact::{ContactConditions, StaticContact};
@@ -227,19 +237,22 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
         self.write_output(false);
     }
 
-    /// A hash of the bit pattern of every state variable (wagon, friction elements, contact
-    /// states, track modal state and window), FNV-1a-64 ([`StateHasher`]).
+    /// A hash of the bit pattern of every state variable, FNV-1a-64 ([`StateHasher`]), NaN
+    /// payloads canonicalised: the wagon's [`State`] (displacements, velocities,
+    /// accelerations, friction sliders, contact states, friction law, speed, distance,
+    /// step counter, pause), the track's [`TrackState`] (modal state, window position and
+    /// jump count) and the fault, if any.
+    ///
+    /// The fault is hashed because it is state: a faulted simulation refuses to step, so
+    /// two runs that differ only in it go on differently. Not hashed: the last
+    /// [`StepOutput`], which no later step reads (it is recomputed every step), and what
+    /// `new()` derives from the configuration (the snapshot's configuration hash covers
+    /// that).
     pub fn state_hash(&self) -> u64 {
         let mut h = StateHasher::new();
         self.state.hash_into(&mut h);
-        let t = self.track.state();
-        for v in [&t.displacement, &t.velocity, &t.acceleration] {
-            for field in v.values.iter().flatten() {
-                h.write_f64s(field);
-            }
-        }
-        h.write_f64(t.window_start_m);
-        h.write_u64(u64::from(t.jumps));
+        state::hash_track(self.track.state(), &mut h);
+        state::hash_fault(self.fault.as_ref(), &mut h);
         h.finish()
     }
 

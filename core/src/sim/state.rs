@@ -1,10 +1,13 @@
 //! Everything that evolves: what `state_hash()` hashes and a snapshot writes.
 //!
-//! The track's modal state lives inside the [`ModalTrack`](crate::track::ModalTrack) and is
-//! hashed from there; this struct holds the wagon's side and the run's counters.
+//! The track's modal state lives inside the [`ModalTrack`](crate::track::ModalTrack); this
+//! struct holds the wagon's side and the run's counters. The hashing of all three parts
+//! (this state, the track's, the fault) is here, in one fixed order.
 
+use super::error::{Divergence, StepError};
 use super::hash::StateHasher;
 use crate::contact::stick_slip::{Adhesion, FrictionLaw, StickSlipState};
+use crate::track::TrackState;
 use crate::wagon::assembly::ElementState;
 use crate::wagon::dof::WAGON_DOF;
 
@@ -79,6 +82,42 @@ impl State {
         h.write_f64(self.distance_m);
         h.write_u64(self.step);
         h.write_bytes(&[u8::from(self.paused)]);
+    }
+}
+
+/// Feeds the track's modal state (q, q̇, q̈ in storage order), window start and jump count.
+pub(super) fn hash_track<const MODES: usize>(t: &TrackState<MODES>, h: &mut StateHasher) {
+    for v in [&t.displacement, &t.velocity, &t.acceleration] {
+        for field in v.values.iter().flatten() {
+            h.write_f64s(field);
+        }
+    }
+    h.write_f64(t.window_start_m);
+    h.write_u64(u64::from(t.jumps));
+}
+
+/// Feeds the fault: a 0 byte for none; else 1, the step, a tag per divergence kind and its
+/// fields. The tags are fixed here, not taken from the enum's layout, so reordering the
+/// enum does not change hashes.
+pub(super) fn hash_fault(fault: Option<&StepError>, h: &mut StateHasher) {
+    let Some(e) = fault else {
+        h.write_bytes(&[0]);
+        return;
+    };
+    h.write_bytes(&[1]);
+    h.write_u64(e.step);
+    match e.divergence {
+        Divergence::WagonState { dof } => h.write_bytes(&[0, dof]),
+        Divergence::NormalForce { wheel } => h.write_bytes(&[1, wheel.index() as u8]),
+        Divergence::Penetration {
+            wheel,
+            penetration_m,
+        } => {
+            h.write_bytes(&[2, wheel.index() as u8]);
+            h.write_f64(penetration_m);
+        }
+        Divergence::TrackState => h.write_bytes(&[3]),
+        Divergence::OutsideWindow { wheel } => h.write_bytes(&[4, wheel.index() as u8]),
     }
 }
 

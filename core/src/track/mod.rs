@@ -72,6 +72,8 @@ mod params;
 pub mod projection;
 pub mod rail;
 mod state;
+#[cfg(feature = "serde")]
+mod state_serde;
 pub mod support;
 pub mod timoshenko;
 

@@ -171,6 +171,7 @@ impl<const MODES: usize> Default for ModalVector<MODES> {
 /// Everything that evolves: the modal displacements, velocities and accelerations, and the
 /// window's position. This is what a snapshot must store and a state hash must cover.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct TrackState<const MODES: usize> {
     /// Modal displacements q (m for v, w; rad for θy, θz, θx).
     pub displacement: ModalVector<MODES>,

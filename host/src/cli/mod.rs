@@ -3,9 +3,14 @@
 //! Every command prints human-readable text by default and exactly one JSON object on
 //! stdout with `--json`. Errors go to stderr as one line naming what was wrong.
 
+pub mod can;
 mod contact;
 mod contact_table;
+pub mod hil;
 mod output;
+pub mod run;
+mod scenarios;
+mod sweep;
 mod track;
 mod wagon;
 
@@ -44,6 +49,23 @@ pub enum Command {
     /// The 78-DOF wagon: static wheel loads and linearised modes.
     #[command(subcommand)]
     Wagon(wagon::WagonCommand),
+    /// The built-in scenarios, one as TOML (--show), or every settable key (--keys).
+    Scenarios(scenarios::ScenariosArgs),
+    /// Run a scenario over its curve: summary.json, timeseries.csv and figures.
+    Run(run::RunArgs),
+    /// A parametric sweep over a base scenario (parallel, shardable, resumable).
+    Sweep(sweep::SweepArgs),
+    /// Print the DBC of the CAN protocol (the file can/railslip.dbc).
+    Dbc,
+    /// Bus load of the contact frames at worst-case bit stuffing.
+    Busload(can::BusloadArgs),
+    /// Run the plant on a CAN bus: contact frames out, commands in (real time or lockstep).
+    Hil(hil::HilArgs),
+    /// A minimal rig peer: SYNCs to a lockstep plant, an optional friction command, and a
+    /// record of the answers.
+    Rig(hil::RigArgs),
+    /// Decode the railslip frames of a `candump -L` log into JSON lines.
+    Decode(can::DecodeArgs),
 }
 
 /// Runs a parsed command line, printing its report on stdout.
@@ -56,5 +78,13 @@ pub fn run(cli: Cli) -> Result<(), HostError> {
         Command::Contact(cmd) => contact::run(cmd, cli.json),
         Command::Track(cmd) => track::run(cmd, cli.json),
         Command::Wagon(cmd) => wagon::run(cmd, cli.json),
+        Command::Scenarios(args) => scenarios::run(&args, cli.json),
+        Command::Run(args) => run::run(&args, cli.json),
+        Command::Sweep(args) => sweep::run(&args, cli.json),
+        Command::Dbc => can::dbc(),
+        Command::Busload(args) => output::emit(&can::busload(&args)?, cli.json),
+        Command::Hil(args) => hil::hil(&args, cli.json),
+        Command::Rig(args) => hil::rig(&args, cli.json),
+        Command::Decode(args) => can::decode(&args, cli.json),
     }
 }

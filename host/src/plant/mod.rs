@@ -3,7 +3,9 @@
 //! mode count. One virtual call per step costs nothing next to the step (~6 µs).
 
 use railslip_core::contact::table::ContactTable;
-use railslip_core::sim::{Command, ConfigError, SimParams, Simulation, StepError, StepOutput};
+use railslip_core::sim::{
+    Command, ConfigError, SimParams, Simulation, SnapshotError, StepError, StepOutput,
+};
 
 /// Mode counts per rail field the host builds (each is one monomorphised [`Simulation`]).
 /// The window has 30 bays (29 sleepers) in every size.
@@ -31,6 +33,24 @@ pub trait Plant: Send {
     fn params(&self) -> &SimParams;
     /// Modes per rail field.
     fn modes(&self) -> usize;
+    /// Bytes [`Plant::snapshot`] writes now. See [`Simulation::snapshot_len`].
+    fn snapshot_len(&self) -> usize;
+    /// Writes the state into `buf`, returning the bytes written. See
+    /// [`Simulation::snapshot`].
+    ///
+    /// # Errors
+    ///
+    /// [`SnapshotError::BufferTooSmall`].
+    fn snapshot(&self, buf: &mut [u8]) -> Result<usize, SnapshotError>;
+    /// Restores a snapshot of a plant of the same configuration, all or nothing. See
+    /// [`Simulation::restore`].
+    ///
+    /// # Errors
+    ///
+    /// The [`SnapshotError`] that rejected the bytes; the plant is then unchanged.
+    fn restore(&mut self, bytes: &[u8]) -> Result<(), SnapshotError>;
+    /// The hash of the configuration a snapshot must match.
+    fn config_hash(&self) -> u64;
 }
 
 impl<const M: usize, const S: usize> Plant for Simulation<M, S> {
@@ -57,6 +77,18 @@ impl<const M: usize, const S: usize> Plant for Simulation<M, S> {
     }
     fn modes(&self) -> usize {
         M
+    }
+    fn snapshot_len(&self) -> usize {
+        Simulation::snapshot_len(self)
+    }
+    fn snapshot(&self, buf: &mut [u8]) -> Result<usize, SnapshotError> {
+        Simulation::snapshot(self, buf)
+    }
+    fn restore(&mut self, bytes: &[u8]) -> Result<(), SnapshotError> {
+        Simulation::restore(self, bytes)
+    }
+    fn config_hash(&self) -> u64 {
+        Simulation::config_hash(self)
     }
 }
 

@@ -1,0 +1,301 @@
+//! `railslip run SCENARIO|FILE --out DIR`: one run, its summary, time series and figures.
+//!
+//! Everything is written into a staging directory next to `DIR` and moved into place at the
+//! end, so a run that fails (bad input, divergence, a full disk) leaves no partial output
+//! directory behind.
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+
+use super::output::{Report, emit};
+use crate::HostError;
+use crate::plant::Plant;
+use crate::plots::{self, RunSeries};
+use crate::run::stations::{CurveStations, wheelset_offsets_m};
+use crate::run::wheel_stats::DOMINANT_BAND_HZ;
+use crate::run::{RunOptions, RunResult, Summary, simulate};
+use crate::scenario::Scenario;
+use crate::snapshot_file;
+
+/// Arguments of `railslip run`.
+#[derive(Debug, Clone, Args)]
+pub struct RunArgs {
+    /// A built-in scenario (`railslip scenarios` lists them) or a scenario TOML file.
+    pub scenario: Option<String>,
+    /// Output directory (created; files in an existing one are replaced).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Rate of timeseries.csv, Hz (decimated from the step rate).
+    #[arg(long, default_value_t = 2000.0, value_name = "HZ")]
+    pub output_hz: f64,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Run exactly N steps instead of over the whole curve (no figures).
+    #[arg(long, value_name = "N")]
+    pub steps: Option<u64>,
+    /// After the run, save the state (with the scenario embedded) to FILE.
+    #[arg(long, value_name = "FILE")]
+    pub snapshot: Option<PathBuf>,
+    /// Continue from a snapshot FILE written by `--snapshot` (it carries its scenario).
+    #[arg(long, value_name = "FILE", conflicts_with = "scenario")]
+    pub resume: Option<PathBuf>,
+}
+
+impl Report for Summary {
+    fn human(&self) -> String {
+        let mut out = format!(
+            "{}: {:.2} s simulated in {:.2} s ({:.1}x real time), {} steps, state hash {}\n\
+             speed {:.2} m/s, sleeper passing {:.2} Hz\n\n\
+             wheelset side  stick-slip events slip_m  dominant_Hz wavelength_m max_cff min_margin flange_kN\n",
+            self.scenario,
+            self.sim_s,
+            self.wall_s,
+            self.realtime_factor,
+            self.steps,
+            self.state_hash,
+            self.speed_m_s,
+            self.sleeper_passing_hz,
+        );
+        let opt =
+            |x: Option<f64>, p: usize| x.map_or_else(|| "-".to_string(), |v| format!("{v:.p$}"));
+        for w in &self.wheels {
+            out.push_str(&format!(
+                "{:8} {:5} {:10} {:6} {:7.2} {:>11} {:>12} {:7.3} {:10.3} {:9.1}\n",
+                w.wheelset,
+                w.side,
+                if w.stick_slip { "yes" } else { "no" },
+                w.slip_events,
+                w.slip_distance_m,
+                opt(w.dominant_hz, 2),
+                opt(w.wavelength_m, 3),
+                w.max_creep_force_factor,
+                w.min_saturation_margin,
+                w.max_flange_normal_n * 1e-3,
+            ));
+        }
+        out
+    }
+}
+
+/// Runs `railslip run`.
+///
+/// # Errors
+///
+/// A bad scenario or value, an unwritable output directory, a simulation fault.
+pub fn run(args: &RunArgs, json: bool) -> Result<(), HostError> {
+    if !(args.output_hz.is_finite() && args.output_hz > 0.0) {
+        return Err(HostError::Usage(format!(
+            "--output-hz {}: must be a positive number of Hz",
+            args.output_hz
+        )));
+    }
+    let (scenario, plant) = match (&args.resume, &args.scenario) {
+        (Some(file), _) => {
+            let (s, p) = snapshot_file::resume(file)?;
+            (s, Some(p))
+        }
+        (None, Some(name)) => (Scenario::resolve(name)?, None),
+        (None, None) => {
+            return Err(HostError::Usage(
+                "give a scenario (or --resume FILE)".into(),
+            ));
+        }
+    };
+    let staging = Staging::create(&args.out)?;
+    let result = run_into(&scenario, plant, args, staging.path());
+    match result {
+        Ok(summary) => {
+            staging.commit()?;
+            emit(&summary, json)
+        }
+        Err(e) => {
+            staging.discard();
+            Err(e)
+        }
+    }
+}
+
+fn run_into(
+    scenario: &Scenario,
+    plant: Option<Box<dyn Plant>>,
+    args: &RunArgs,
+    dir: &Path,
+) -> Result<Summary, HostError> {
+    let bar = progress_bar(args.quiet, &scenario.name);
+    let resumed = plant.is_some();
+    let options = RunOptions {
+        steps: args.steps,
+        output_hz: Some(args.output_hz),
+        plant,
+    };
+    let result = simulate(scenario, options, &mut |f| {
+        if let Some(b) = &bar {
+            b.set_position((f * 1000.0) as u64);
+        }
+    });
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let result = result?;
+    if let Some(file) = &args.snapshot {
+        snapshot_file::save(file, &scenario.to_toml(), result.plant.as_ref())?;
+    }
+    // NOTE: a resumed or fixed-step run covers part of the curve at most; figures need all.
+    write_outputs(scenario, &result, dir, args.steps.is_none() && !resumed)?;
+    Ok(result.summary)
+}
+
+/// Writes summary.json, timeseries.csv and (for full runs) the figures into `dir`.
+///
+/// # Errors
+///
+/// [`HostError::Write`] or a plotting error.
+pub fn write_outputs(
+    scenario: &Scenario,
+    result: &RunResult,
+    dir: &Path,
+    figures: bool,
+) -> Result<(), HostError> {
+    let summary_path = dir.join("summary.json");
+    let json = serde_json::to_string_pretty(&result.summary).map_err(|e| HostError::Write {
+        path: summary_path.display().to_string(),
+        source: std::io::Error::other(e),
+    })?;
+    write_file(&summary_path, json.as_bytes())?;
+    let csv_path = dir.join("timeseries.csv");
+    let mut csv = Vec::new();
+    result
+        .record
+        .write_csv(&mut csv)
+        .map_err(|source| write_error(&csv_path, source))?;
+    write_file(&csv_path, &csv)?;
+    if figures {
+        let r = &result.record;
+        let p = &scenario.params;
+        let stations = CurveStations::of(p);
+        let offsets = wheelset_offsets_m(p);
+        let series = RunSeries {
+            scenario: &scenario.name,
+            distance_m: &r.distance_m,
+            sample_hz: r.sample_hz,
+            speed_mps: result.summary.speed_m_s,
+            creep_force_factor: core::array::from_fn(|i| r.wheels[i][3].as_slice()),
+            saturation_value: core::array::from_fn(|i| r.wheels[i][4].as_slice()),
+            direction: p.curve.direction,
+            curve_body_m: core::array::from_fn(|w| {
+                (
+                    stations.arc_start_m - offsets[w],
+                    stations.arc_end_m - offsets[w],
+                )
+            }),
+            sleeper_passing_hz: result.summary.sleeper_passing_hz,
+            dominant_band_hz: DOMINANT_BAND_HZ,
+        };
+        plots::write_figures(dir, &series)?;
+    }
+    Ok(())
+}
+
+fn write_file(path: &Path, bytes: &[u8]) -> Result<(), HostError> {
+    std::fs::write(path, bytes).map_err(|source| write_error(path, source))
+}
+
+fn write_error(path: &Path, source: std::io::Error) -> HostError {
+    HostError::Write {
+        path: path.display().to_string(),
+        source,
+    }
+}
+
+fn progress_bar(quiet: bool, name: &str) -> Option<indicatif::ProgressBar> {
+    if quiet || !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let bar = indicatif::ProgressBar::new(1000);
+    let style = indicatif::ProgressStyle::with_template(
+        "{msg} [{bar:40}] {percent:>3}% {elapsed_precise} eta {eta}",
+    )
+    .map(|s| s.progress_chars("=> "));
+    if let Ok(s) = style {
+        bar.set_style(s);
+    }
+    bar.set_message(name.to_string());
+    Some(bar)
+}
+
+/// A staging directory beside the output directory, moved into place on success.
+#[derive(Debug)]
+pub struct Staging {
+    tmp: PathBuf,
+    target: PathBuf,
+}
+
+impl Staging {
+    /// Creates `.<name>.partial-<pid>` next to `target`.
+    ///
+    /// # Errors
+    ///
+    /// [`HostError::Write`] naming `target` if its parent cannot be written.
+    pub fn create(target: &Path) -> Result<Self, HostError> {
+        let parent = match target.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        let name = target
+            .file_name()
+            .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
+        if target.exists() && !target.is_dir() {
+            return Err(write_error(
+                target,
+                std::io::Error::other("exists and is not a directory"),
+            ));
+        }
+        std::fs::create_dir_all(&parent).map_err(|e| write_error(target, e))?;
+        let tmp = parent.join(format!(".{name}.partial-{}", std::process::id()));
+        std::fs::create_dir(&tmp).map_err(|e| write_error(target, e))?;
+        Ok(Self {
+            tmp,
+            target: target.to_path_buf(),
+        })
+    }
+
+    /// Where to write.
+    pub fn path(&self) -> &Path {
+        &self.tmp
+    }
+
+    /// Moves the files into the target directory.
+    ///
+    /// # Errors
+    ///
+    /// [`HostError::Write`] if the move fails (the staging directory is then removed).
+    pub fn commit(self) -> Result<(), HostError> {
+        let result = self.move_into_place();
+        if result.is_err() {
+            let _ = std::fs::remove_dir_all(&self.tmp);
+        }
+        result
+    }
+
+    fn move_into_place(&self) -> Result<(), HostError> {
+        if !self.target.exists() {
+            return std::fs::rename(&self.tmp, &self.target)
+                .map_err(|e| write_error(&self.target, e));
+        }
+        let entries = std::fs::read_dir(&self.tmp).map_err(|e| write_error(&self.tmp, e))?;
+        for entry in entries {
+            let entry = entry.map_err(|e| write_error(&self.tmp, e))?;
+            let to = self.target.join(entry.file_name());
+            std::fs::rename(entry.path(), &to).map_err(|e| write_error(&to, e))?;
+        }
+        std::fs::remove_dir(&self.tmp).map_err(|e| write_error(&self.tmp, e))
+    }
+
+    /// Removes the staging directory and everything in it.
+    pub fn discard(self) {
+        let _ = std::fs::remove_dir_all(&self.tmp);
+    }
+}

@@ -1,0 +1,114 @@
+//! The decimated time series a run keeps for `timeseries.csv` and the figures: the state
+//! at every `every`-th step (instantaneous values, as the CSV documents).
+
+use std::io::Write;
+
+use railslip_core::contact::stick_slip::Adhesion;
+use railslip_core::sim::{StepOutput, WHEELS};
+
+/// The quantities kept per wheel, with their CSV column suffixes.
+pub const WHEEL_COLUMNS: [&str; 6] = [
+    "normal_n",
+    "fx_n",
+    "fy_n",
+    "creep_force_factor",
+    "saturation_value",
+    "slip",
+];
+
+/// Decimated samples of a run.
+#[derive(Debug, Clone, Default)]
+pub struct Record {
+    /// Sample rate, Hz.
+    pub sample_hz: f64,
+    /// Car body station, m.
+    pub distance_m: Vec<f64>,
+    /// Time, s.
+    pub time_s: Vec<f64>,
+    /// Per wheel (order 1L, 1R, …) and per [`WHEEL_COLUMNS`] entry.
+    pub wheels: [[Vec<f64>; 6]; WHEELS],
+}
+
+impl Record {
+    /// An empty record at `sample_hz`, with room for `capacity` samples.
+    pub fn new(sample_hz: f64, capacity: usize) -> Self {
+        let mut r = Self {
+            sample_hz,
+            ..Self::default()
+        };
+        r.distance_m.reserve(capacity);
+        r.time_s.reserve(capacity);
+        for w in &mut r.wheels {
+            for c in w {
+                c.reserve(capacity);
+            }
+        }
+        r
+    }
+
+    /// Appends one step's output.
+    pub fn push(&mut self, out: &StepOutput) {
+        self.distance_m.push(out.distance_m);
+        self.time_s.push(out.time_s);
+        for (cols, w) in self.wheels.iter_mut().zip(out.wheels.iter()) {
+            let slip = f64::from(u8::from(matches!(w.adhesion, Adhesion::Slip)));
+            let values = [
+                w.normal_n,
+                w.fx_n,
+                w.fy_n,
+                w.creep_force_factor,
+                w.saturation_value,
+                slip,
+            ];
+            for (c, v) in cols.iter_mut().zip(values) {
+                c.push(v);
+            }
+        }
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.time_s.len()
+    }
+
+    /// Whether there are no samples.
+    pub fn is_empty(&self) -> bool {
+        self.time_s.is_empty()
+    }
+
+    /// Writes the CSV: `distance_m,time_s`, then `w{ws}{l|r}_{quantity}` per wheel.
+    ///
+    /// # Errors
+    ///
+    /// The writer's I/O error.
+    pub fn write_csv(&self, mut out: impl Write) -> std::io::Result<()> {
+        let mut header = String::from("distance_m,time_s");
+        for i in 0..WHEELS {
+            for c in WHEEL_COLUMNS {
+                header.push_str(&format!(",{}_{c}", wheel_label(i)));
+            }
+        }
+        writeln!(out, "{header}")?;
+        let mut line = String::new();
+        for k in 0..self.len() {
+            line.clear();
+            line.push_str(&format!("{},{}", self.distance_m[k], self.time_s[k]));
+            for w in &self.wheels {
+                for (j, c) in w.iter().enumerate() {
+                    if j == 5 {
+                        line.push_str(&format!(",{}", c[k] as u8));
+                    } else {
+                        line.push_str(&format!(",{}", c[k]));
+                    }
+                }
+            }
+            writeln!(out, "{line}")?;
+        }
+        Ok(())
+    }
+}
+
+/// `w1l`, `w1r`, `w2l`, … for wheel index `i`.
+pub fn wheel_label(i: usize) -> String {
+    format!("w{}{}", i / 2 + 1, if i % 2 == 0 { 'l' } else { 'r' })
+}

@@ -1,0 +1,412 @@
+//! The scenario's own keys: the quantities a study varies, in the units engineers quote
+//! (`speed_kmh`, `cant_mm`), each with its valid range. Everything else in the model is
+//! reached through `[model]` overrides (`model.rs`).
+
+use railslip_core::alignment::{CurveDirection, CurveParams};
+use railslip_core::contact::stick_slip::FrictionLaw;
+use railslip_core::params::WagonParams;
+use railslip_core::sim::{DEFAULT_STEP_S, STEP_RANGE_S, SimParams};
+
+use crate::plant::MODE_COUNTS;
+
+/// Which wagon parameter set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Load {
+    /// The loaded coal wagon (26.5 t axle load).
+    Loaded,
+    /// The empty wagon.
+    Tare,
+}
+
+/// The values of the scenario's own keys.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spec {
+    /// Running speed, km/h.
+    pub speed_kmh: f64,
+    /// Arc radius, m.
+    pub radius_m: f64,
+    /// Cant on the arc, mm (over the 1135 mm cant base of 1065 mm gauge).
+    pub cant_mm: f64,
+    /// Tangent before the entry transition, m.
+    pub lead_in_m: f64,
+    /// Each transition's length, m.
+    pub transition_m: f64,
+    /// Arc length, m.
+    pub arc_m: f64,
+    /// Tangent after the exit transition, m.
+    pub lead_out_m: f64,
+    /// Which way the curve turns.
+    pub direction: CurveDirection,
+    /// Static friction coefficient μs.
+    pub mu_s: f64,
+    /// Kinetic friction coefficient μk.
+    pub mu_k: f64,
+    /// Wheel profile: `new`, `worn` or a profile file.
+    pub wheel_profile: String,
+    /// Rail profile: `default` or a profile file.
+    pub rail_profile: String,
+    /// Time step h, s.
+    pub step_s: f64,
+    /// Fourier modes per rail field.
+    pub modes: usize,
+    /// Wagon parameter set.
+    pub load: Load,
+}
+
+impl Spec {
+    /// The paper's 240 m case (§3).
+    pub fn paper_240m() -> Self {
+        let c = CurveParams::paper_240m();
+        Self {
+            speed_kmh: 50.0,
+            radius_m: c.radius_m,
+            cant_mm: 65.0,
+            lead_in_m: c.lead_in_m,
+            transition_m: c.transition_m,
+            arc_m: c.arc_m,
+            lead_out_m: c.lead_out_m,
+            direction: c.direction,
+            mu_s: 0.3,
+            mu_k: 0.22,
+            wheel_profile: "new".into(),
+            rail_profile: "default".into(),
+            step_s: DEFAULT_STEP_S,
+            modes: 32,
+            load: Load::Loaded,
+        }
+    }
+
+    /// The simulation parameters these keys give, before `[model]` overrides.
+    pub fn sim_params(&self) -> SimParams {
+        let mut p = SimParams::paper_240m();
+        p.wagon = match self.load {
+            Load::Loaded => WagonParams::loaded(),
+            Load::Tare => WagonParams::tare(),
+        };
+        let g = &p.wagon.geometry;
+        p.start_m = g.bogie_half_distance_m + g.half_wheelbase_m + 5.0;
+        p.curve = CurveParams {
+            lead_in_m: self.lead_in_m,
+            transition_m: self.transition_m,
+            arc_m: self.arc_m,
+            radius_m: self.radius_m,
+            cant_m: self.cant_mm * 1e-3,
+            lead_out_m: self.lead_out_m,
+            direction: self.direction,
+            ..p.curve
+        };
+        p.friction = FrictionLaw::StickSlip {
+            mu_static: self.mu_s,
+            mu_kinetic: self.mu_k,
+        };
+        p.speed_mps = self.speed_kmh / 3.6;
+        p.step_s = self.step_s;
+        p
+    }
+}
+
+/// A key's value type and range.
+#[derive(Debug, Clone, Copy)]
+pub enum Kind {
+    /// A number in (min, max] or [min, max] (`min_open` says which).
+    Number {
+        /// Lower bound.
+        min: f64,
+        /// Whether the lower bound is excluded.
+        min_open: bool,
+        /// Upper bound (inclusive).
+        max: f64,
+    },
+    /// One of [`MODE_COUNTS`].
+    Modes,
+    /// A string from a fixed set, or any string when empty.
+    Text(&'static [&'static str]),
+}
+
+/// One scenario key: name, type, unit and meaning.
+#[derive(Debug, Clone, Copy)]
+pub struct Key {
+    /// The key as written in TOML.
+    pub name: &'static str,
+    /// Its type and range.
+    pub kind: Kind,
+    /// One line of documentation, with the unit.
+    pub doc: &'static str,
+}
+
+const fn num(name: &'static str, min: f64, min_open: bool, max: f64, doc: &'static str) -> Key {
+    Key {
+        name,
+        kind: Kind::Number { min, min_open, max },
+        doc,
+    }
+}
+
+/// Every scenario key, in the order `to_toml` writes them.
+pub const KEYS: [Key; 15] = [
+    num(
+        "speed_kmh",
+        0.0,
+        true,
+        180.0,
+        "running speed, km/h, in (0, 180]",
+    ),
+    num("radius_m", 0.0, true, 1e5, "arc radius, m, > 0"),
+    num(
+        "cant_mm",
+        0.0,
+        false,
+        200.0,
+        "cant on the arc, mm, in [0, 200]",
+    ),
+    num(
+        "lead_in_m",
+        0.0,
+        false,
+        1e4,
+        "tangent before the curve, m, >= 0",
+    ),
+    num(
+        "transition_m",
+        0.0,
+        false,
+        1e4,
+        "each clothoid transition, m, >= 0",
+    ),
+    num("arc_m", 0.0, false, 1e4, "circular arc length, m, >= 0"),
+    num(
+        "lead_out_m",
+        0.0,
+        false,
+        1e4,
+        "tangent after the curve, m, >= 0",
+    ),
+    Key {
+        name: "direction",
+        kind: Kind::Text(&["left", "right"]),
+        doc: "which way the curve turns (left: the right rail is high)",
+    },
+    num(
+        "mu_s",
+        0.0,
+        true,
+        2.0,
+        "static friction coefficient, in (0, 2]",
+    ),
+    num(
+        "mu_k",
+        0.0,
+        true,
+        2.0,
+        "kinetic friction coefficient, in (0, mu_s]",
+    ),
+    Key {
+        name: "wheel_profile",
+        kind: Kind::Text(&[]),
+        doc: "wheel profile: new, worn or a profile file",
+    },
+    Key {
+        name: "rail_profile",
+        kind: Kind::Text(&[]),
+        doc: "rail profile: default or a profile file",
+    },
+    num(
+        "step_s",
+        STEP_RANGE_S.min,
+        false,
+        STEP_RANGE_S.max,
+        "time step h, s, in [1e-6, 5e-4] (and within the explicit stability limit)",
+    ),
+    Key {
+        name: "modes",
+        kind: Kind::Modes,
+        doc: "Fourier modes per rail field: 16, 32, 64 or 128",
+    },
+    Key {
+        name: "load",
+        kind: Kind::Text(&["loaded", "tare"]),
+        doc: "wagon parameter set: loaded or tare",
+    },
+];
+
+/// The key named `name`.
+pub fn key(name: &str) -> Option<&'static Key> {
+    KEYS.iter().find(|k| k.name == name)
+}
+
+/// A parsed key value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    /// A number (TOML integer or float).
+    Number(f64),
+    /// A string.
+    Text(String),
+}
+
+/// Checks `value` against `key`'s type and range; the message says what is valid.
+pub fn check(key: &Key, value: &Value) -> Result<(), String> {
+    match (key.kind, value) {
+        (Kind::Number { min, min_open, max }, Value::Number(x)) => {
+            let above = if min_open { *x > min } else { *x >= min };
+            if x.is_finite() && above && *x <= max {
+                Ok(())
+            } else {
+                Err(format!("{x} is out of range: {}", key.doc))
+            }
+        }
+        (Kind::Modes, Value::Number(x)) => {
+            if MODE_COUNTS.iter().any(|&m| m as f64 == *x) {
+                Ok(())
+            } else {
+                Err(format!("{x} is not a built size: {}", key.doc))
+            }
+        }
+        (Kind::Text(allowed), Value::Text(s)) => {
+            if allowed.is_empty() {
+                if s.is_empty() {
+                    Err(format!("empty: {}", key.doc))
+                } else {
+                    Ok(())
+                }
+            } else if allowed.contains(&s.as_str()) {
+                Ok(())
+            } else {
+                Err(format!("`{s}` is not one of {}", allowed.join(", ")))
+            }
+        }
+        (Kind::Text(_), Value::Number(_)) => Err(format!("expected a string: {}", key.doc)),
+        (_, Value::Text(_)) => Err(format!("expected a number: {}", key.doc)),
+    }
+}
+
+impl Spec {
+    /// Sets key `name` to `value` (already [`check`]ed).
+    pub fn set(&mut self, name: &str, value: &Value) {
+        let n = |v: &Value| match v {
+            Value::Number(x) => *x,
+            Value::Text(_) => f64::NAN,
+        };
+        let t = |v: &Value| match v {
+            Value::Text(s) => s.clone(),
+            Value::Number(x) => x.to_string(),
+        };
+        match name {
+            "speed_kmh" => self.speed_kmh = n(value),
+            "radius_m" => self.radius_m = n(value),
+            "cant_mm" => self.cant_mm = n(value),
+            "lead_in_m" => self.lead_in_m = n(value),
+            "transition_m" => self.transition_m = n(value),
+            "arc_m" => self.arc_m = n(value),
+            "lead_out_m" => self.lead_out_m = n(value),
+            "direction" => {
+                self.direction = if t(value) == "right" {
+                    CurveDirection::Right
+                } else {
+                    CurveDirection::Left
+                }
+            }
+            "mu_s" => self.mu_s = n(value),
+            "mu_k" => self.mu_k = n(value),
+            "wheel_profile" => self.wheel_profile = t(value),
+            "rail_profile" => self.rail_profile = t(value),
+            "step_s" => self.step_s = n(value),
+            "modes" => self.modes = n(value) as usize,
+            "load" => {
+                self.load = if t(value) == "tare" {
+                    Load::Tare
+                } else {
+                    Load::Loaded
+                }
+            }
+            _ => {}
+        }
+    }
+
+    /// The value of key `name` as TOML source text.
+    pub fn toml_value(&self, name: &str) -> String {
+        let f = |x: f64| format_float(x);
+        let s = |x: &str| toml_string(x);
+        match name {
+            "speed_kmh" => f(self.speed_kmh),
+            "radius_m" => f(self.radius_m),
+            "cant_mm" => f(self.cant_mm),
+            "lead_in_m" => f(self.lead_in_m),
+            "transition_m" => f(self.transition_m),
+            "arc_m" => f(self.arc_m),
+            "lead_out_m" => f(self.lead_out_m),
+            "direction" => s(match self.direction {
+                CurveDirection::Left => "left",
+                CurveDirection::Right => "right",
+            }),
+            "mu_s" => f(self.mu_s),
+            "mu_k" => f(self.mu_k),
+            "wheel_profile" => s(&self.wheel_profile),
+            "rail_profile" => s(&self.rail_profile),
+            "step_s" => f(self.step_s),
+            "modes" => self.modes.to_string(),
+            "load" => s(match self.load {
+                Load::Loaded => "loaded",
+                Load::Tare => "tare",
+            }),
+            _ => String::new(),
+        }
+    }
+}
+
+/// A float as TOML that reads back to the same bits (Rust's shortest round-trip form).
+pub fn format_float(x: f64) -> String {
+    let s = format!("{x:?}");
+    if s.contains(['.', 'e', 'E', 'i', 'N']) {
+        s
+    } else {
+        format!("{s}.0")
+    }
+}
+
+/// A TOML basic string.
+pub fn toml_string(s: &str) -> String {
+    // NOTE: JSON string escapes are a subset of TOML basic-string escapes.
+    serde_json::to_string(s).unwrap_or_else(|_| "\"\"".into())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn floats_round_trip_through_their_text() {
+        for x in [50.0, 1e-4, 0.1 + 0.2, 13.888_888_888_888_89, 1e-20, 240.0] {
+            let text = format_float(x);
+            let back: f64 = text.parse().unwrap();
+            assert_eq!(back.to_bits(), x.to_bits(), "{text}");
+            assert!(
+                text.contains(['.', 'e']),
+                "{text} must read as a TOML float"
+            );
+        }
+    }
+
+    #[test]
+    fn ranges_reject_the_documented_bad_values() {
+        let bad = [
+            ("radius_m", Value::Number(0.0)),
+            ("radius_m", Value::Number(-5.0)),
+            ("speed_kmh", Value::Number(0.0)),
+            ("step_s", Value::Number(1e-3)),
+            ("modes", Value::Number(33.0)),
+            ("direction", Value::Text("up".into())),
+            ("mu_s", Value::Text("high".into())),
+        ];
+        for (name, v) in bad {
+            assert!(check(key(name).unwrap(), &v).is_err(), "{name} {v:?}");
+        }
+        assert!(check(key("radius_m").unwrap(), &Value::Number(240.0)).is_ok());
+        assert!(check(key("modes").unwrap(), &Value::Number(64.0)).is_ok());
+    }
+
+    #[test]
+    fn the_paper_spec_gives_the_paper_params() {
+        let p = Spec::paper_240m().sim_params();
+        assert_eq!(p, SimParams::paper_240m());
+    }
+}

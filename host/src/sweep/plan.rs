@@ -1,0 +1,127 @@
+//! A sweep's cases: the Cartesian product of `--param KEY=V1,V2,…` over a base scenario, in
+//! a fixed order (the last parameter varies fastest), each with a stable case number.
+
+use crate::HostError;
+use crate::scenario::Scenario;
+
+/// One swept parameter and its values, as given.
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct Param {
+    /// Scenario key or `model.<path>`.
+    pub key: String,
+    /// Values as text.
+    pub values: Vec<String>,
+}
+
+impl Param {
+    /// Parses `KEY=V1,V2,…`.
+    ///
+    /// # Errors
+    ///
+    /// [`HostError::Usage`] without `=`, with an empty key or an empty value.
+    pub fn parse(arg: &str) -> Result<Self, HostError> {
+        let (key, values) = arg
+            .split_once('=')
+            .ok_or_else(|| HostError::Usage(format!("--param `{arg}`: expected KEY=V1,V2,…")))?;
+        let values: Vec<String> = values.split(',').map(|v| v.trim().to_string()).collect();
+        if key.trim().is_empty() || values.iter().any(String::is_empty) {
+            return Err(HostError::Usage(format!(
+                "--param `{arg}`: empty key or value"
+            )));
+        }
+        Ok(Self {
+            key: key.trim().to_string(),
+            values,
+        })
+    }
+}
+
+/// One case: its number and its parameter values.
+#[derive(Debug, Clone)]
+pub struct Case {
+    /// 0-based position in the product.
+    pub id: usize,
+    /// (key, value) per swept parameter.
+    pub values: Vec<(String, String)>,
+    /// The scenario with them applied.
+    pub scenario: Scenario,
+}
+
+/// Every case of the product, each scenario checked up front (so a bad value fails the
+/// sweep before any case runs).
+///
+/// # Errors
+///
+/// The first bad key or value, or a duplicate key.
+pub fn cases(base: &Scenario, params: &[Param]) -> Result<Vec<Case>, HostError> {
+    for (i, p) in params.iter().enumerate() {
+        if params[..i].iter().any(|q| q.key == p.key) {
+            return Err(HostError::Usage(format!("--param {} given twice", p.key)));
+        }
+    }
+    let total: usize = params.iter().map(|p| p.values.len()).product();
+    let mut out = Vec::with_capacity(total);
+    for id in 0..total {
+        let mut rest = id;
+        let mut values = vec![(String::new(), String::new()); params.len()];
+        for (slot, p) in values.iter_mut().zip(params.iter()).rev() {
+            let n = p.values.len();
+            *slot = (p.key.clone(), p.values[rest % n].clone());
+            rest /= n;
+        }
+        let mut scenario = base.clone();
+        for (k, v) in &values {
+            scenario = scenario.with(k, v)?;
+        }
+        scenario.name = format!("{}#{id}", base.name);
+        out.push(Case {
+            id,
+            values,
+            scenario,
+        });
+    }
+    Ok(out)
+}
+
+/// The cases of shard `index` of `count`: case ids ≡ index (mod count), so shards are
+/// balanced whatever the product's shape.
+pub fn shard(cases: Vec<Case>, index: usize, count: usize) -> Vec<Case> {
+    cases
+        .into_iter()
+        .filter(|c| c.id % count == index)
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_product_is_ordered_and_applied() {
+        let base = Scenario::resolve("paper-240m").unwrap();
+        let params = [
+            Param::parse("speed_kmh=45,50,55").unwrap(),
+            Param::parse("model.wagon.wedge.mu=0.3,0.4").unwrap(),
+        ];
+        let c = cases(&base, &params).unwrap();
+        assert_eq!(c.len(), 6);
+        assert_eq!(c[1].values[0].1, "45");
+        assert_eq!(c[1].values[1].1, "0.4");
+        assert_eq!(c[2].values[0].1, "50");
+        assert_eq!(c[5].scenario.params.wagon.wedge.mu, 0.4);
+        assert_eq!(c[5].scenario.params.speed_mps, 55.0 / 3.6);
+        let s: Vec<usize> = shard(c, 1, 4).iter().map(|c| c.id).collect();
+        assert_eq!(s, [1, 5]);
+    }
+
+    #[test]
+    fn bad_params_fail_before_anything_runs() {
+        let base = Scenario::resolve("paper-240m").unwrap();
+        assert!(Param::parse("speed_kmh").is_err());
+        assert!(Param::parse("speed_kmh=50,").is_err());
+        let e = cases(&base, &[Param::parse("raduis_m=200").unwrap()]).unwrap_err();
+        assert!(e.to_string().contains("radius_m"), "{e}");
+        let e = cases(&base, &[Param::parse("radius_m=-1").unwrap()]).unwrap_err();
+        assert!(e.to_string().contains("out of range"), "{e}");
+    }
+}

@@ -1,0 +1,16 @@
+//! For the Cortex-M build only: puts `memory.x` where cortex-m-rt's `link.x` finds it and
+//! links with `link.x`. The host build needs neither.
+
+use std::path::PathBuf;
+
+fn main() {
+    println!("cargo:rerun-if-changed=memory.x");
+    let target = std::env::var("TARGET").unwrap_or_default();
+    if !target.starts_with("thumb") {
+        return;
+    }
+    let out = PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"));
+    std::fs::write(out.join("memory.x"), include_bytes!("memory.x")).expect("write memory.x");
+    println!("cargo:rustc-link-search={}", out.display());
+    println!("cargo:rustc-link-arg-bins=-Tlink.x");
+}
