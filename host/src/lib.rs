@@ -10,6 +10,7 @@
 //! - [`error`]: the host error type, which carries file, line and key.
 
 pub mod analysis;
+pub mod budget;
 pub mod cli;
 pub mod contact_table;
 pub mod error;

@@ -5,21 +5,19 @@
 //! a real SocketCAN bus, with can-utils as the peer, are in `hil_vcan.rs`.
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::thread;
 
-use railslip::hil::rig::{self, FrictionAt, RigConfig, RigReport};
 use railslip::hil::record::Recorder;
+use railslip::hil::rig::{self, FrictionAt, RigConfig, RigReport};
 use railslip::hil::{self, HilConfig, HilError, HilReport};
 use railslip::plant::Plant;
 use railslip::scenario::Scenario;
 use railslip_can::frame::{Control, encode_control, encode_friction};
 use railslip_can::transport::{FaultInjector, LocalBus, LocalEnd};
 use railslip_can::{Format, Frame, FrameId, StandardId, Transport};
-use railslip_core::sim::{
-    Command, Divergence, SimParams, SnapshotError, StepError, StepOutput,
-};
+use railslip_core::sim::{Command, Divergence, SimParams, SnapshotError, StepError, StepOutput};
 use serde_json::Value;
 
 const STEP_HZ: u64 = 10_000;
@@ -77,7 +75,12 @@ fn read_jsonl(path: &PathBuf) -> Vec<Value> {
 fn stream(lines: &[Value]) -> Vec<(u64, String)> {
     lines
         .iter()
-        .map(|l| (l["id"].as_u64().expect("id"), l["data"].as_str().expect("data").to_owned()))
+        .map(|l| {
+            (
+                l["id"].as_u64().expect("id"),
+                l["data"].as_str().expect("data").to_owned(),
+            )
+        })
         .collect()
 }
 
@@ -110,11 +113,22 @@ where
 fn rand_name() -> String {
     use std::sync::atomic::AtomicU64;
     static N: AtomicU64 = AtomicU64::new(0);
-    format!("{}-{}", std::process::id(), N.fetch_add(1, Ordering::Relaxed))
+    format!(
+        "{}-{}",
+        std::process::id(),
+        N.fetch_add(1, Ordering::Relaxed)
+    )
 }
 
 fn contact_lines(lines: &[Value]) -> Vec<&Value> {
-    lines.iter().filter(|l| l["name"].as_str().is_some_and(|n| n.starts_with("CONTACT_W"))).collect()
+    lines
+        .iter()
+        .filter(|l| {
+            l["name"]
+                .as_str()
+                .is_some_and(|n| n.starts_with("CONTACT_W"))
+        })
+        .collect()
 }
 
 /// 300 syncs: every period answers with W1…W8 and a STATUS, in order, with consecutive
@@ -125,14 +139,21 @@ fn contact_lines(lines: &[Value]) -> Vec<&Value> {
 fn lockstep_rig_gets_every_frame_and_friction_acts_from_the_next_period() {
     let syncs = 300;
     let k = 150;
-    let f = FrictionAt { mu_s: 0.2, mu_k: 0.15, after_sync: k };
+    let f = FrictionAt {
+        mu_s: 0.2,
+        mu_k: 0.15,
+        after_sync: k,
+    };
     let (hil, rig, lines) = lockstep_run(|e| e, syncs * D, rig_config(syncs, Some(f)), |_| {});
     assert!(rig.complete(), "{rig:?}");
     assert_eq!(rig.syncs, syncs);
     assert_eq!(rig.contact_frames, 8 * syncs);
     assert_eq!(lines.len() as u64, 9 * syncs);
     assert_eq!(rig.last_step, syncs * D);
-    assert_eq!((hil.steps, hil.syncs, hil.commands_applied, hil.bad_frames), (syncs * D, syncs, 1, 0));
+    assert_eq!(
+        (hil.steps, hil.syncs, hil.commands_applied, hil.bad_frames),
+        (syncs * D, syncs, 1, 0)
+    );
     for (p, period) in lines.chunks(9).enumerate() {
         for (w, l) in period[..8].iter().enumerate() {
             assert_eq!(l["name"], format!("CONTACT_W{}", w + 1));
@@ -154,7 +175,12 @@ fn lockstep_rig_gets_every_frame_and_friction_acts_from_the_next_period() {
             let expect = if p < k as usize { 1.0 } else { 0.2 / 0.3 };
             let r = ratio(p, w) / base;
             // 0.001 on a ~0.3 saturation value and 100 N on ~130 kN: < 0.6 % together.
-            assert!((r - expect).abs() < 0.006, "period {} wheel {}: {r} vs {expect}", p + 1, w + 1);
+            assert!(
+                (r - expect).abs() < 0.006,
+                "period {} wheel {}: {r} vs {expect}",
+                p + 1,
+                w + 1
+            );
         }
     }
 }
@@ -163,7 +189,11 @@ fn lockstep_rig_gets_every_frame_and_friction_acts_from_the_next_period() {
 /// byte, and the same final state.
 #[test]
 fn lockstep_streams_are_bit_identical_run_after_run() {
-    let f = Some(FrictionAt { mu_s: 0.25, mu_k: 0.2, after_sync: 40 });
+    let f = Some(FrictionAt {
+        mu_s: 0.25,
+        mu_k: 0.2,
+        after_sync: 40,
+    });
     let (h1, _, a) = lockstep_run(|e| e, 100 * D, rig_config(100, f), |_| {});
     let (h2, _, b) = lockstep_run(|e| e, 100 * D, rig_config(100, f), |_| {});
     assert_eq!(stream(&a).len(), 900);
@@ -172,7 +202,12 @@ fn lockstep_streams_are_bit_identical_run_after_run() {
 }
 
 fn std_frame(id: u16, data: &[u8]) -> Frame {
-    Frame::new(FrameId::Standard(StandardId::new(id).unwrap()), Format::Classic, data).unwrap()
+    Frame::new(
+        FrameId::Standard(StandardId::new(id).unwrap()),
+        Format::Classic,
+        data,
+    )
+    .unwrap()
 }
 
 /// Unknown ids, extended ids, remote frames, wrong lengths and out-of-range commands are
@@ -180,34 +215,52 @@ fn std_frame(id: u16, data: &[u8]) -> Frame {
 #[test]
 fn bad_frames_are_counted_and_change_no_state() {
     let bad = [
-        std_frame(0x123, &[1, 2, 3]),                       // unknown id
-        std_frame(0x101, &[0xB8, 0x0B]),                    // CMD_FRICTION, 2 bytes
-        std_frame(0x101, &[0, 0, 0x98, 0x08]),              // μs = 0
-        encode_friction(0.2, 0.3, Format::Classic),         // μk > μs
-        std_frame(0x100, &[9]),                             // no action 9
-        std_frame(0x181, &[0; 8]),                          // the plant's own id
+        std_frame(0x123, &[1, 2, 3]),               // unknown id
+        std_frame(0x101, &[0xB8, 0x0B]),            // CMD_FRICTION, 2 bytes
+        std_frame(0x101, &[0, 0, 0x98, 0x08]),      // μs = 0
+        encode_friction(0.2, 0.3, Format::Classic), // μk > μs
+        std_frame(0x100, &[9]),                     // no action 9
+        std_frame(0x181, &[0; 8]),                  // the plant's own id
         Frame::new(FrameId::Extended(0x101), Format::Classic, &[0; 4]).unwrap(),
         Frame::remote(FrameId::Standard(StandardId::new(0x101).unwrap()), 4).unwrap(),
-        std_frame(0x080, &[]),                              // SYNC without its byte
+        std_frame(0x080, &[]), // SYNC without its byte
     ];
     let n = bad.len() as u64;
     let (clean_hil, _, clean) = lockstep_run(|e| e, 60 * D, rig_config(60, None), |_| {});
-    let (hil, rig, dirty) = lockstep_run(|e| e, 60 * D, rig_config(60, None), |end| {
-        for f in &bad {
-            end.send(f).unwrap();
-        }
-    });
+    let (hil, rig, dirty) = lockstep_run(
+        |e| e,
+        60 * D,
+        rig_config(60, None),
+        |end| {
+            for f in &bad {
+                end.send(f).unwrap();
+            }
+        },
+    );
     assert_eq!(hil.bad_frames, n);
     assert_eq!(rig.plant_bad_frames, n, "STATUS reports them");
     assert_eq!(hil.commands_applied, 0);
-    let c: Vec<_> = stream(&contact_lines(&clean).into_iter().cloned().collect::<Vec<_>>());
-    let d: Vec<_> = stream(&contact_lines(&dirty).into_iter().cloned().collect::<Vec<_>>());
+    let c: Vec<_> = stream(
+        &contact_lines(&clean)
+            .into_iter()
+            .cloned()
+            .collect::<Vec<_>>(),
+    );
+    let d: Vec<_> = stream(
+        &contact_lines(&dirty)
+            .into_iter()
+            .cloned()
+            .collect::<Vec<_>>(),
+    );
     assert_eq!(c.len(), 480);
     assert_eq!(c, d);
     assert_eq!(clean_hil.state_hash, hil.state_hash);
     let last = dirty.last().unwrap();
     assert_eq!(last["signals"]["bad_frames"], n);
-    assert_eq!(last["signals"]["last_error"], 2, "the last bad frame was a SYNC of length 0");
+    assert_eq!(
+        last["signals"]["last_error"], 2,
+        "the last bad frame was a SYNC of length 0"
+    );
 }
 
 /// A transmit queue that is full for every fifth frame, three times in a row (as a
@@ -216,8 +269,12 @@ fn bad_frames_are_counted_and_change_no_state() {
 #[test]
 fn a_full_transmit_queue_is_retried_and_counted() {
     let (_, _, clean) = lockstep_run(|e| e, 40 * D, rig_config(40, None), |_| {});
-    let (hil, rig, lines) =
-        lockstep_run(|e| FaultInjector::new(e, 5, 3), 40 * D, rig_config(40, None), |_| {});
+    let (hil, rig, lines) = lockstep_run(
+        |e| FaultInjector::new(e, 5, 3),
+        40 * D,
+        rig_config(40, None),
+        |_| {},
+    );
     assert!(rig.complete());
     assert_eq!(hil.frames_dropped, 0);
     assert_eq!(hil.tx_retries, 3 * (hil.frames_sent / 5));
@@ -283,11 +340,19 @@ fn a_simulation_fault_sends_status_with_fault_set() {
     let bus = LocalBus::new();
     let (p_end, mut r_end) = (bus.end(), bus.end());
     let cfg = config(true, 10 * D, None);
-    let faulty = Box::new(FaultAt { inner: plant(), at: 3 * D + 5 });
+    let faulty = Box::new(FaultAt {
+        inner: plant(),
+        at: 3 * D + 5,
+    });
     let t = thread::spawn(move || hil::run(&cfg, faulty, p_end, &AtomicBool::new(false)));
     let path = tmp(&format!("fault-{}.jsonl", rand_name()));
     let rec = Recorder::create(&path).expect("recorder");
-    let r = rig::run(&rig_config(10, None), &mut r_end, Some(rec), &AtomicBool::new(false));
+    let r = rig::run(
+        &rig_config(10, None),
+        &mut r_end,
+        Some(rec),
+        &AtomicBool::new(false),
+    );
     assert!(matches!(r, Err(HilError::Fault(_))), "{r:?}");
     let report = t.join().unwrap().expect("hil");
     let fault = report.fault.expect("fault reported");
@@ -324,7 +389,9 @@ fn listen(mut end: LocalEnd, stop: Arc<AtomicBool>) -> thread::JoinHandle<Vec<Fr
 fn real_time_paces_steps_and_publishes_at_the_publish_rate() {
     let bus = LocalBus::new();
     let (p_end, mut l_end) = (bus.end(), bus.end());
-    l_end.send(&encode_friction(0.25, 0.2, Format::Classic)).unwrap();
+    l_end
+        .send(&encode_friction(0.25, 0.2, Format::Classic))
+        .unwrap();
     let done = Arc::new(AtomicBool::new(false));
     let listener = listen(l_end, Arc::clone(&done));
     let path = tmp(&format!("rt-{}.jsonl", rand_name()));
@@ -332,21 +399,34 @@ fn real_time_paces_steps_and_publishes_at_the_publish_rate() {
     let r = hil::run(&cfg, plant(), p_end, &AtomicBool::new(false)).expect("hil");
     done.store(true, Ordering::Relaxed);
     let frames = listener.join().unwrap();
-    assert_eq!((r.steps, r.publish_ticks, r.commands_applied), (2000, 80, 1));
+    assert_eq!(
+        (r.steps, r.publish_ticks, r.commands_applied),
+        (2000, 80, 1)
+    );
     assert_eq!(r.frames_sent, 80 * 8 + 4);
     assert_eq!(frames.len() as u64, r.frames_sent);
     assert!(r.wall_s >= 0.2, "absolute deadlines: {} s", r.wall_s);
     if r.overruns == 0 {
         assert!(r.wall_s < 0.5, "{} s", r.wall_s);
     }
-    let (p50, p99, max) = (r.jitter_p50_ns.unwrap(), r.jitter_p99_ns.unwrap(), r.jitter_max_ns.unwrap());
+    let (p50, p99, max) = (
+        r.jitter_p50_ns.unwrap(),
+        r.jitter_p99_ns.unwrap(),
+        r.jitter_max_ns.unwrap(),
+    );
     assert!(p50 <= p99 && p99 <= max);
     assert!((r.sim_s - 0.2).abs() < 1e-9);
     // The record holds the frames sent, in order, t_s from the first frame.
     let lines = read_jsonl(&path);
     assert_eq!(lines.len() as u64, r.frames_sent);
-    let sent: Vec<String> = frames.iter().map(|f| railslip::hil::record::hex(f.data())).collect();
-    let recorded: Vec<String> = lines.iter().map(|l| l["data"].as_str().unwrap().to_owned()).collect();
+    let sent: Vec<String> = frames
+        .iter()
+        .map(|f| railslip::hil::record::hex(f.data()))
+        .collect();
+    let recorded: Vec<String> = lines
+        .iter()
+        .map(|l| l["data"].as_str().unwrap().to_owned())
+        .collect();
     assert_eq!(sent, recorded);
     assert_eq!(lines[0]["t_s"], 0.0);
     assert_eq!(lines[0]["name"], "STATUS");
@@ -368,13 +448,14 @@ fn stop_ends_the_run_cleanly() {
     let listener = listen(l_end, Arc::clone(&done));
     let stop = Arc::new(AtomicBool::new(false));
     let s2 = Arc::clone(&stop);
+    let plant = plant();
     let stopper = thread::spawn(move || {
         thread::sleep(std::time::Duration::from_millis(300));
         s2.store(true, Ordering::Relaxed);
     });
     let mut cfg = config(false, 0, None);
     cfg.steps = None;
-    let r = hil::run(&cfg, plant(), p_end, &stop).expect("hil");
+    let r = hil::run(&cfg, plant, p_end, &stop).expect("hil");
     stopper.join().unwrap();
     done.store(true, Ordering::Relaxed);
     let frames = listener.join().unwrap();
@@ -393,15 +474,28 @@ fn configurations_are_checked_before_anything_runs() {
     assert!(matches!(c.check(), Err(HilError::BusLoad { .. })));
     c.force_bus_load = true;
     assert!(c.check().is_ok());
-    c.fd_data_bitrate = Some(2e6);
-    c.force_bus_load = false;
     c.bitrate = 1e6;
-    assert!(c.check().is_ok(), "CAN FD with bit-rate switching fits");
+    c.force_bus_load = false;
+    assert!(
+        matches!(c.check(), Err(HilError::BusLoad { .. })),
+        "classic 1 Mbit/s at 1 kHz"
+    );
+    c.fd_data_bitrate = Some(5e6);
+    assert!(
+        c.check().is_ok(),
+        "CAN FD, 1 Mbit/s nominal and 5 Mbit/s data, fits"
+    );
     let mut c = config(false, 100, None);
     c.publish_hz = 300;
-    assert!(matches!(c.check(), Err(HilError::Config(_))), "300 does not divide 10 000");
+    assert!(
+        matches!(c.check(), Err(HilError::Config(_))),
+        "300 does not divide 10 000"
+    );
     let c = config(true, 30, None);
-    assert!(matches!(c.check(), Err(HilError::Config(_))), "not whole periods");
+    assert!(
+        matches!(c.check(), Err(HilError::Config(_))),
+        "not whole periods"
+    );
     let mut c = config(false, 100, None);
     c.duration_s = Some(1.0);
     assert!(matches!(c.check(), Err(HilError::Config(_))), "both limits");
@@ -424,7 +518,12 @@ fn control_commands_pause_reset_snapshot_and_restore() {
         let mut out = Vec::new();
         while let Some(f) = bus.pop_sent() {
             let d = decode_signals(&f).unwrap();
-            out.push(d.values().filter(|(x, _)| x.name != "counter").map(|(x, v)| (x.name.to_owned(), v)).collect());
+            out.push(
+                d.values()
+                    .filter(|(x, _)| x.name != "counter")
+                    .map(|(x, v)| (x.name.to_owned(), v))
+                    .collect(),
+            );
         }
         out
     };
@@ -437,7 +536,11 @@ fn control_commands_pause_reset_snapshot_and_restore() {
     period(&mut s);
     s.take(&encode_control(Control::Restore, Format::Classic));
     assert_eq!(s.plant().output().step, 5 * D);
-    assert_eq!(period(&mut s), after_snapshot, "restore returns to the snapshot's state");
+    assert_eq!(
+        period(&mut s),
+        after_snapshot,
+        "restore returns to the snapshot's state"
+    );
     s.take(&encode_control(Control::Pause, Format::Classic));
     let steps = s.counters().steps;
     let held = period(&mut s);

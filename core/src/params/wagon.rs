@@ -98,17 +98,22 @@ pub struct WheelsetParams {
     /// damping 0.5–2 % \[L\]).
     pub axle_torsion_n_m_s_per_rad: f64,
     /// Axle bending stiffness on the wheels' roll difference (N m/rad), > 0. Default
-    /// E·I/(2b0) = 6.604e6 N m/rad (calibrated: an axle of Ø 0.165 m (physics-data §1.2),
-    /// E = 2.06e11 Pa (§2.1), bent uniformly between the contact points by equal and
-    /// opposite wheel rotations, M = EI·Δθ/L over L = 2b0).
+    /// 2·E·I/b0 = 2.642e7 N m/rad (calibrated: an axle of Ø 0.165 m (physics-data §1.2),
+    /// E = 2.06e11 Pa (§2.1)). A wheel's roll DOF turns it about the wheelset centre, so
+    /// a roll difference both tilts the wheel and moves its contact by b0·φ relative to the
+    /// axle centre: each half axle is a cantilever of length b0 whose tip has deflection
+    /// b0·θ and slope θ, which takes a generalised moment 4EI/b0·θ; over Δφ = 2θ on two
+    /// halves that is k = 2EI/b0. (The earlier EI/(2b0) counted the tilt alone; it let
+    /// flange forces bend the wheels by 6 mrad and drove a 28 Hz wheel-bounce limit cycle
+    /// on the 240 m curve.)
     pub axle_roll_bending_n_m_per_rad: f64,
     /// Damping on the roll-difference rate (N m s/rad), ≥ 0. Default ζ·√(2k·I_roll/2) =
-    /// 526.7 N m s/rad for ζ = 1 % (calibrated, as the torsion).
+    /// 1053 N m s/rad for ζ = 1 % (calibrated, as the torsion).
     pub axle_roll_bending_n_m_s_per_rad: f64,
     /// Axle bending stiffness on the wheels' yaw difference (N m/rad), > 0. Default
-    /// 6.604e6 N m/rad (calibrated: the round axle bends alike in both planes).
+    /// 2.642e7 N m/rad (calibrated: the round axle bends alike in both planes).
     pub axle_yaw_bending_n_m_per_rad: f64,
-    /// Damping on the yaw-difference rate (N m s/rad), ≥ 0. Default 526.7 N m s/rad
+    /// Damping on the yaw-difference rate (N m s/rad), ≥ 0. Default 1053 N m s/rad
     /// (calibrated, ζ = 1 %).
     pub axle_yaw_bending_n_m_s_per_rad: f64,
 }
@@ -205,10 +210,12 @@ pub struct WagonParams {
     /// [`tare`](spring_nest::Params::tare) (physics-data §1.2).
     pub spring_nest: spring_nest::Params,
     /// One friction wedge (eight alike, two per nest). Default: [`wedge::Params::loaded`] /
-    /// [`tare`](wedge::Params::tare) (physics-data §1.1, §1.2).
+    /// [`tare`](wedge::Params::tare) (physics-data §1.1, §1.2) with μ =
+    /// [`CALIBRATED_WEDGE_MU`].
     pub wedge: wedge::Params,
     /// One centre bowl (two alike). Default: [`centre_bowl::Params::loaded`] /
-    /// [`tare`](centre_bowl::Params::tare) (physics-data §1.2).
+    /// [`tare`](centre_bowl::Params::tare) (physics-data §1.2) with μ =
+    /// [`CALIBRATED_CENTRE_BOWL_MU`].
     pub centre_bowl: centre_bowl::Params,
     /// One bolster's pair of side bearers (two pairs alike). Default:
     /// [`side_bearing::Params::default`] (physics-data §1.2), loaded and tare.
@@ -230,7 +237,7 @@ impl WheelsetParams {
         let k_t = omega * omega * j_w / 2.0;
         let b0 = 0.5675;
         let i_axle = PI * libm::pow(AXLE_DIAMETER_M, 4.0) / 64.0;
-        let k_bend = AXLE_YOUNG_PA * i_axle / (2.0 * b0);
+        let k_bend = 2.0 * AXLE_YOUNG_PA * i_axle / b0;
         let i_roll = 420.0;
         let i_yaw = 420.0;
         Self {
@@ -270,6 +277,19 @@ impl GeometryParams {
         centre_bowl_height_m: 0.62,
     };
 }
+
+/// Centre-bowl friction coefficient of the default wagon (calibrated: the low end of the
+/// documented dry range 0.2–0.4, physics-data §1.2). With 0.3 or 0.4 the bogies' rotation
+/// resistance makes the trailing wheelset of each bogie slip on the 240 m curve and the
+/// leading one slip on the 420 m curve, which the paper's §3 and §4.1 rule out; 0.2 gives
+/// both findings (the sweep over 0.2/0.4 × wedge 0.3/0.4 × side-bearer 20/30 kN is in
+/// `railslip report`'s notes).
+pub const CALIBRATED_CENTRE_BOWL_MU: f64 = 0.2;
+
+/// Friction-wedge coefficient of the default wagon (calibrated: the top of the documented
+/// 0.3–0.4 range, physics-data §1.2): the better-damped bogie warp halves the leading
+/// wheelset's slip events on the 420 m curve against 0.3.
+pub const CALIBRATED_WEDGE_MU: f64 = 0.4;
 
 impl WagonParams {
     /// The loaded wagon, 105.9 t (see the field docs for every value's source).
@@ -319,11 +339,14 @@ impl WagonParams {
             geometry: GeometryParams::DEFAULT,
             primary: primary::Params::default(),
             spring_nest: spring_nest::Params::for_basis(basis),
-            wedge: wedge::Params::for_basis(basis),
-            centre_bowl: centre_bowl::Params::for_basis(
-                basis,
-                side_bearing::Params::default().preload_n,
-            ),
+            wedge: wedge::Params {
+                mu: CALIBRATED_WEDGE_MU,
+                ..wedge::Params::for_basis(basis)
+            },
+            centre_bowl: centre_bowl::Params {
+                mu: CALIBRATED_CENTRE_BOWL_MU,
+                ..centre_bowl::Params::for_basis(basis, side_bearing::Params::default().preload_n)
+            },
             side_bearing: side_bearing::Params::default(),
         }
     }
@@ -566,8 +589,8 @@ mod tests {
         let f =
             libm::sqrt(2.0 * w.axle_torsion_n_m_per_rad / w.wheel_spin_inertia_kg_m2) / (2.0 * PI);
         assert!(rel(f, 75.6) < 1e-12);
-        // EI/L = 2.06e11 · π·0.165⁴/64 / 1.135 = 6.604e6 N m/rad.
-        assert!(rel(w.axle_roll_bending_n_m_per_rad, 6.604e6) < 1e-3);
+        // 2EI/b0 = 2 · 2.06e11 · π·0.165⁴/64 / 0.5675 = 2.642e7 N m/rad.
+        assert!(rel(w.axle_roll_bending_n_m_per_rad, 2.642e7) < 1e-3);
         assert!(rel(w.axle_torsion_n_m_s_per_rad, 213.75) < 1e-3);
     }
 

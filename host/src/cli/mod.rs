@@ -3,6 +3,7 @@
 //! Every command prints human-readable text by default and exactly one JSON object on
 //! stdout with `--json`. Errors go to stderr as one line naming what was wrong.
 
+mod budget;
 pub mod can;
 mod contact;
 mod contact_table;
@@ -66,6 +67,9 @@ pub enum Command {
     Rig(hil::RigArgs),
     /// Decode the railslip frames of a `candump -L` log into JSON lines.
     Decode(can::DecodeArgs),
+    /// The step-time distribution on this machine, and whether a step rate fits with a
+    /// margin of two.
+    Budget(budget::BudgetArgs),
 }
 
 /// Runs a parsed command line, printing its report on stdout.
@@ -86,5 +90,6 @@ pub fn run(cli: Cli) -> Result<(), HostError> {
         Command::Hil(args) => hil::hil(&args, cli.json),
         Command::Rig(args) => hil::rig(&args, cli.json),
         Command::Decode(args) => can::decode(&args, cli.json),
+        Command::Budget(args) => budget::run(&args, cli.json),
     }
 }

@@ -170,7 +170,7 @@ mod tests {
         let l = line(0.5, &f).expect("line");
         assert_eq!(
             l,
-            r#"{"t_s":0.5,"id":257,"name":"CMD_FRICTION","signals":{"mu_s":0.30000000000000004,"mu_k":0.22},"data":"b80b9808"}"#
+            r#"{"t_s":0.5,"id":257,"name":"CMD_FRICTION","signals":{"mu_s":0.3,"mu_k":0.22},"data":"b80b9808"}"#
         );
         let s = Status {
             step: 42,

@@ -10,7 +10,7 @@
 use super::envelope::min_max_envelope;
 use super::figure::{
     Band, CREEP_COLOUR, CURVE_BODY_COLOUR, Figure, Line, Panel, SATURATION_COLOUR, ZOOM_COLOUR,
-    y_range_from_zero,
+    y_range_fitted, y_range_from_zero,
 };
 use super::series::{Rail, RunSeries};
 
@@ -72,7 +72,7 @@ pub fn distance_figure(series: &RunSeries) -> Figure {
             });
         }
     }
-    share_y_range(&mut panels);
+    share_y_range(&mut panels, |ys| y_range_from_zero(ys));
     Figure {
         stem: "creep-force",
         title: format!(
@@ -104,7 +104,7 @@ pub fn zoom_figure(series: &RunSeries) -> Figure {
             markers: Vec::new(),
         })
         .collect();
-    share_y_range(&mut panels);
+    share_y_range(&mut panels, |ys| y_range_fitted(ys));
     Figure {
         stem: "creep-force-zoom",
         title: format!(
@@ -154,14 +154,14 @@ fn curve_body_band(series: &RunSeries, wheelset: usize) -> Band {
     }
 }
 
-/// Gives every panel the y range that holds all their lines.
-fn share_y_range(panels: &mut [Panel]) {
-    let y_range = y_range_from_zero(
-        panels
-            .iter()
-            .flat_map(|p| p.lines.iter())
-            .flat_map(|l| l.points.iter().map(|(_, y)| y)),
-    );
+/// Gives every panel the y range that `fit` finds for all their lines together.
+fn share_y_range(panels: &mut [Panel], fit: impl Fn(&[f64]) -> (f64, f64)) {
+    let ys: Vec<f64> = panels
+        .iter()
+        .flat_map(|p| p.lines.iter())
+        .flat_map(|l| l.points.iter().map(|&(_, y)| y))
+        .collect();
+    let y_range = fit(&ys);
     for panel in panels {
         panel.y_range = y_range;
     }

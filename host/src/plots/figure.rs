@@ -111,3 +111,23 @@ pub fn y_range_from_zero<'a>(values: impl IntoIterator<Item = &'a f64>) -> (f64,
     }
     (low, high + LEGEND_HEADROOM * (high - low))
 }
+
+/// A y range fitted to `values`, for a zoom: 10 % of their span below the minimum (but not
+/// below 0 for data that are not negative, as force ratios are not) and
+/// [`LEGEND_HEADROOM`] above the maximum; so a small oscillation on a large mean fills the
+/// panel instead of a sliver of it.
+pub fn y_range_fitted<'a>(values: impl IntoIterator<Item = &'a f64>) -> (f64, f64) {
+    let (mut low, mut high) = (f64::INFINITY, f64::NEG_INFINITY);
+    for &v in values {
+        low = low.min(v);
+        high = high.max(v);
+    }
+    if low > high {
+        return (0.0, 1.0);
+    }
+    // NOTE: a flat line would give an empty range, which plotters cannot map.
+    let span = (high - low).max(1e-3 * high.abs()).max(1e-9);
+    let bottom = low - 0.1 * span;
+    let bottom = if low >= 0.0 { bottom.max(0.0) } else { bottom };
+    (bottom, high + LEGEND_HEADROOM * span)
+}

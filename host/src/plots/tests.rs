@@ -186,6 +186,19 @@ fn zoom_is_4_m_in_the_middle_of_the_leading_curve_body() {
     }
     // 4 m at 2 kHz and 13.9 m/s is 576 samples: drawn whole, every peak of the swing kept.
     assert!((max_y(&f.panels[0].lines[0]) - 0.12).abs() < 1e-3);
+    // The zoom's y range fits the data (here 0.02‥0.31) rather than starting at 0 ...
+    let (y0, y1) = f.panels[0].y_range;
+    assert!(
+        y0 == 0.0 && (y1 - (0.3137 + 0.4 * 0.2937)).abs() < 2e-3,
+        "{y0} {y1}"
+    );
+    // ... so a small swing on a large mean fills the panel.
+    let mut lifted = Synthetic::new();
+    for w in [0, 1] {
+        lifted.creep[w].iter_mut().for_each(|c| *c += 0.2);
+    }
+    let (y0, y1) = zoom_figure(&lifted.series()).panels[1].y_range;
+    assert!(y0 > 0.2 && y0 < 0.22 && y1 > 0.31, "{y0} {y1}");
     // A curve body shorter than the zoom is shown whole.
     s.curve_body_m[0] = (30.0, 32.0);
     assert_eq!(zoom_window_m(&s), (30.0, 32.0));
@@ -489,8 +502,48 @@ fn pngs_decode_with_text_and_markers() {
     );
     assert!(count([0xff, 0x7f, 0x0e]) > 400, "peak marker drawn");
     assert!(
-        count([0x1f, 0x5f, 0xbf]) > 2 * width as usize,
+        count([0x1f, 0x5f, 0xbf]) > width as usize,
         "spectrum line drawn"
     );
     clean_up(&dir);
+}
+
+/// Regression: with 2-pixel data lines, plotters' polygon outline of a min–max envelope
+/// (a jagged stick–slip trace) threw spikes across the whole PNG, far outside the panel.
+/// The title band and the bottom axis-label band must hold no pixel of a data colour.
+#[test]
+fn jagged_lines_spiked_out_of_their_panels() {
+    let mut run = Synthetic::new();
+    // A stick–slip-like trace: a slow build-up, a sudden drop, and noise (a fixed LCG).
+    let mut seed = 12345_u64;
+    for w in 0..8 {
+        run.creep[w] = (0..run.distance_m.len())
+            .map(|i| {
+                seed = seed
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                let noise = (seed >> 40) as f64 / (1u64 << 24) as f64;
+                0.1 + 0.2 * ((i % 97) as f64 / 97.0) + 0.1 * noise
+            })
+            .collect();
+        let creep = run.creep[w].clone();
+        run.saturation[w] = creep
+            .iter()
+            .map(|c| c + 0.05 * (c * 1e3).sin().abs())
+            .collect();
+    }
+    let figures = build_figures(&run.series()).unwrap();
+    let (width, height, rgb) = decode_png(&files::render_png(&figures[0]).unwrap());
+    let data = |p: &[u8]| p == [0x1f, 0x5f, 0xbf] || p == [0xd6, 0x27, 0x28];
+    let stray = |rows: std::ops::Range<u32>| {
+        rows.flat_map(|y| (0..width).map(move |x| 3 * (y * width + x) as usize))
+            .filter(|&i| data(&rgb[i..i + 3]))
+            .count()
+    };
+    assert_eq!(stray(0..45), 0, "data pixels in the title band");
+    assert_eq!(
+        stray(height - 25..height),
+        0,
+        "data pixels below the bottom axes"
+    );
 }

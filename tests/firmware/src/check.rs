@@ -63,5 +63,9 @@ pub fn run(print: &mut impl FnMut(Arguments<'_>)) -> Result<(), ()> {
             sim.state_hash()
         ));
     }
+    print(format_args!(
+        "info window jumps: {}",
+        sim.track().state().jumps
+    ));
     Ok(())
 }

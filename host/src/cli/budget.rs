@@ -1,0 +1,168 @@
+//! `railslip budget [SCENARIO|FILE] --step-hz H [--steps N]`: the step-time distribution
+//! on this machine ([`crate::budget`]) and whether H steps a second fit with a margin of
+//! two.
+
+use clap::Args;
+use serde::Serialize;
+
+use super::output::{Report, emit};
+use crate::HostError;
+use crate::budget::{self, REQUIRED_MARGIN, StepTimes, Verdict, WARMUP_STEPS};
+use crate::scenario::Scenario;
+
+/// Most steps one measurement times (about a minute of the full model).
+const MAX_STEPS: u64 = 10_000_000;
+
+/// Arguments of `railslip budget`.
+#[derive(Debug, Clone, Args)]
+pub struct BudgetArgs {
+    /// A built-in scenario (`railslip scenarios` lists them) or a scenario TOML file.
+    #[arg(default_value = "paper-240m")]
+    pub scenario: String,
+    /// The step rate to check, Hz: the budget per step is 1/H.
+    #[arg(long, value_name = "H")]
+    pub step_hz: f64,
+    /// Steps to time, after a warm-up of 2 000.
+    #[arg(long, default_value_t = 100_000, value_name = "N")]
+    pub steps: u64,
+}
+
+/// The report of `railslip budget`.
+#[derive(Debug, Clone, Serialize)]
+pub struct BudgetReport {
+    /// The scenario's name.
+    pub scenario: String,
+    /// Modes per rail field of its plant.
+    pub modes: usize,
+    /// Steps timed.
+    pub steps: u64,
+    /// Untimed warm-up steps before them.
+    pub warmup_steps: u64,
+    /// The step rate checked, Hz.
+    pub step_hz: f64,
+    /// Median step time, ns.
+    pub median_ns: u64,
+    /// 99th percentile, ns.
+    pub p99_ns: u64,
+    /// 99.99th percentile, ns.
+    pub p9999_ns: u64,
+    /// Longest step, ns.
+    pub max_ns: u64,
+    /// Mean step time, ns.
+    pub mean_ns: f64,
+    /// Budget per step, ns: 1e9 / `step_hz`.
+    pub budget_ns: f64,
+    /// `budget_ns` / `p9999_ns`.
+    pub margin: f64,
+    /// The margin the verdict asks for: 2.
+    pub required_margin: f64,
+    /// `margin` ≥ `required_margin`.
+    pub fits: bool,
+    /// Simulated time over wall time at the median step: h / `median_ns`.
+    pub realtime_factor: f64,
+}
+
+impl Report for BudgetReport {
+    fn human(&self) -> String {
+        let us = |ns: f64| format!("{:10.3} µs", ns * 1e-3);
+        format!(
+            "step budget of {} ({} modes) at {} Hz\n\
+             steps timed   {:>10}   (after {} warm-up steps)\n\
+             median        {}\n\
+             p99           {}\n\
+             p99.99        {}\n\
+             max           {}\n\
+             budget        {}   (1 / {} Hz)\n\
+             margin        {:10.2}   (budget / p99.99)\n\
+             fits          {:>10}   (margin ≥ {})\n\
+             real time     {:9.1}x   (h / median)\n",
+            self.scenario,
+            self.modes,
+            self.step_hz,
+            self.steps,
+            self.warmup_steps,
+            us(self.median_ns as f64),
+            us(self.p99_ns as f64),
+            us(self.p9999_ns as f64),
+            us(self.max_ns as f64),
+            us(self.budget_ns),
+            self.step_hz,
+            self.margin,
+            if self.fits { "yes" } else { "no" },
+            self.required_margin,
+            self.realtime_factor,
+        )
+    }
+}
+
+/// Measures and prints. See [`budget`].
+///
+/// # Errors
+///
+/// [`HostError::Usage`] for a step rate that is not a positive finite number or a step
+/// count outside 1 … 10 000 000; the scenario's own errors; [`HostError::Simulation`]
+/// when a step diverges.
+pub fn budget(args: &BudgetArgs) -> Result<BudgetReport, HostError> {
+    check(args)?;
+    let scenario = Scenario::resolve(&args.scenario)?;
+    let mut plant = scenario.build()?;
+    let times = budget::measure(plant.as_mut(), args.steps).map_err(|e| HostError::Simulation {
+        scenario: scenario.name.clone(),
+        message: e.to_string(),
+    })?;
+    let step_s = plant.params().step_s;
+    Ok(report(
+        &scenario,
+        plant.modes(),
+        args.step_hz,
+        step_s,
+        &times,
+    ))
+}
+
+pub(super) fn run(args: &BudgetArgs, json: bool) -> Result<(), HostError> {
+    emit(&budget(args)?, json)
+}
+
+fn check(args: &BudgetArgs) -> Result<(), HostError> {
+    if !(args.step_hz.is_finite() && args.step_hz > 0.0) {
+        return Err(HostError::Usage(format!(
+            "--step-hz {} is not a positive step rate in Hz",
+            args.step_hz
+        )));
+    }
+    if !(1..=MAX_STEPS).contains(&args.steps) {
+        return Err(HostError::Usage(format!(
+            "--steps {} is outside 1..={MAX_STEPS}",
+            args.steps
+        )));
+    }
+    Ok(())
+}
+
+fn report(
+    scenario: &Scenario,
+    modes: usize,
+    step_hz: f64,
+    step_s: f64,
+    t: &StepTimes,
+) -> BudgetReport {
+    let v = Verdict::new(t, step_hz);
+    BudgetReport {
+        scenario: scenario.name.clone(),
+        modes,
+        steps: t.steps,
+        warmup_steps: WARMUP_STEPS,
+        step_hz,
+        median_ns: t.median_ns,
+        p99_ns: t.p99_ns,
+        p9999_ns: t.p9999_ns,
+        max_ns: t.max_ns,
+        mean_ns: t.mean_ns,
+        budget_ns: v.budget_ns,
+        margin: v.margin,
+        required_margin: REQUIRED_MARGIN,
+        fits: v.fits,
+        realtime_factor: step_s * 1e9 / t.median_ns.max(1) as f64,
+    }
+}

@@ -1,0 +1,86 @@
+//! Bounded stack (issue 7): `step()` runs on a thread whose whole stack is
+//! [`STEP_STACK_BYTES`] = 64 KiB, for every valid mode count from 32 to 256 over the
+//! production 30-bay window, with the simulation itself boxed on the heap. The sizes of
+//! `Simulation<M, 29>` are printed (`cargo test -p railslip-tests --test stack --
+//! --nocapture`) and checked to grow by exactly what the track and its reset copy need per
+//! mode, over a fixed wagon, table and output part. (16 modes cannot resolve 30 bays: `new()` refuses
+//! it with `TooFewModes`, so it has a size but no run.)
+//!
+//! 64 KiB is the bound for a debug build (opt-level 1, the test profile); a release step
+//! needs less. Construction (`new()`, the static equilibrium) is not bounded here: it runs
+//! once, before the real-time loop, on the caller's ordinary stack.
+
+use railslip::contact_table::{Profile, TableOptions, build};
+use railslip_core::contact::table::ContactTable;
+use railslip_core::sim::{SimParams, Simulation};
+
+/// The stack the stepping thread gets, bytes.
+const STEP_STACK_BYTES: usize = 64 * 1024;
+
+/// The stack construction gets, bytes: unbounded work done once, before any real-time loop.
+const CONSTRUCTION_STACK_BYTES: usize = 32 * 1024 * 1024;
+
+fn table() -> ContactTable {
+    let w = Profile::wheel("new").expect("wheel profile");
+    let r = Profile::rail("default").expect("rail profile");
+    build(&w, &r, &TableOptions::default())
+        .expect("table")
+        .to_core()
+        .expect("core table")
+}
+
+/// Builds `Simulation<M, 29>` here, then steps it 2 000 times (past a window jump, whose
+/// projection is the step's largest stack user) on a 64 KiB thread.
+fn steps_on_a_small_stack<const M: usize>(table: &ContactTable) -> usize {
+    let size = size_of::<Simulation<M, 29>>();
+    println!("size_of::<Simulation<{M}, 29>>() = {size} bytes");
+    let table = table.clone();
+    // NOTE: `new()` builds the struct (342 KiB at 256 modes) and the equilibrium's work on
+    // the stack before the box takes it: a roomy thread of its own, not the test's 2 MiB.
+    let mut sim = std::thread::Builder::new()
+        .stack_size(CONSTRUCTION_STACK_BYTES)
+        .spawn(move || {
+            Box::new(Simulation::<M, 29>::new(SimParams::paper_240m(), &table).expect("sim"))
+        })
+        .expect("spawn")
+        .join()
+        .expect("construction thread");
+    let jumps = std::thread::Builder::new()
+        .name(format!("step-{M}"))
+        .stack_size(STEP_STACK_BYTES)
+        .spawn(move || {
+            for _ in 0..2_000 {
+                sim.step().expect("step");
+            }
+            sim.track().state().jumps
+        })
+        .expect("spawn")
+        .join()
+        .expect("stepping thread");
+    assert!(jumps >= 1, "{M} modes: the run crossed a window jump");
+    size
+}
+
+#[test]
+fn step_runs_in_64_kib_of_stack_from_32_to_256_modes() {
+    let t = table();
+    println!(
+        "size_of::<Simulation<16, 29>>() = {} bytes (not a valid configuration)",
+        size_of::<Simulation<16, 29>>()
+    );
+    let sizes = [
+        (32, steps_on_a_small_stack::<32>(&t)),
+        (64, steps_on_a_small_stack::<64>(&t)),
+        (128, steps_on_a_small_stack::<128>(&t)),
+        (256, steps_on_a_small_stack::<256>(&t)),
+    ];
+    // Per mode: the track's 8·(SUPPORTS + 65) bytes (core/src/track/modal_track/mod.rs)
+    // and the reset copy of its state (q, q̇, q̈: 3 × 10 f64), 992 bytes; all else (wagon,
+    // contact table, output) is fixed.
+    let per_mode = 8 * (29 + 65) + 3 * 10 * 8;
+    let fixed = sizes[0].1 - per_mode * sizes[0].0;
+    println!("size = {fixed} + {per_mode}·MODES bytes");
+    for (m, size) in sizes {
+        assert_eq!(size, fixed + per_mode * m, "{m} modes");
+    }
+}
