@@ -88,8 +88,16 @@ fn log_slope(points: &[(f64, f64)]) -> f64 {
 }
 
 fn verdict(what: &str, value: f64, target: f64, at_least: bool) {
-    let met = if at_least { value >= target } else { value <= target };
-    let by = if at_least { target / value } else { value / target };
+    let met = if at_least {
+        value >= target
+    } else {
+        value <= target
+    };
+    let by = if at_least {
+        target / value
+    } else {
+        value / target
+    };
     let sense = if at_least { "≥" } else { "≤" };
     if met {
         println!("  {what}: {value:.3} ({sense} {target}: met)");

@@ -17,6 +17,7 @@ pub mod error;
 pub mod hil;
 pub mod plant;
 pub mod plots;
+pub mod report;
 pub mod run;
 pub mod scenario;
 pub mod snapshot_file;

@@ -12,4 +12,7 @@
 
 mod wagon;
 
-pub use self::wagon::{BodyParams, GeometryParams, WagonParams, WheelsetParams};
+pub use self::wagon::{
+    BodyParams, CALIBRATED_CENTRE_BOWL_MU, CALIBRATED_WEDGE_MU, GeometryParams, WagonParams,
+    WheelsetParams,
+};

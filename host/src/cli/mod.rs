@@ -9,6 +9,7 @@ mod contact;
 mod contact_table;
 pub mod hil;
 mod output;
+mod report;
 pub mod run;
 mod scenarios;
 mod sweep;
@@ -56,6 +57,8 @@ pub enum Command {
     Run(run::RunArgs),
     /// A parametric sweep over a base scenario (parallel, shardable, resumable).
     Sweep(sweep::SweepArgs),
+    /// Run every paper scenario and write the findings against the paper's (Markdown).
+    Report(report::ReportArgs),
     /// Print the DBC of the CAN protocol (the file can/railslip.dbc).
     Dbc,
     /// Bus load of the contact frames at worst-case bit stuffing.
@@ -85,6 +88,7 @@ pub fn run(cli: Cli) -> Result<(), HostError> {
         Command::Scenarios(args) => scenarios::run(&args, cli.json),
         Command::Run(args) => run::run(&args, cli.json),
         Command::Sweep(args) => sweep::run(&args, cli.json),
+        Command::Report(args) => report::run(&args, cli.json),
         Command::Dbc => can::dbc(),
         Command::Busload(args) => output::emit(&can::busload(&args)?, cli.json),
         Command::Hil(args) => hil::hil(&args, cli.json),

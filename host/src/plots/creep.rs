@@ -29,10 +29,12 @@ const ZOOM_BUCKETS: usize = 1400;
 const X_LABEL: &str = "distance of the car body centre (m)";
 const Y_LABEL: &str = "force / static wheel load (–)";
 
-/// The zoom window, m: [`ZOOM_LENGTH_M`] centred in the leading wheelset's curve body, or
-/// the whole curve body when it is shorter.
+/// The zoom window, m: [`ZOOM_LENGTH_M`] centred in the leading wheelset's curve body
+/// (clipped to the samples), or the whole curve body when it is shorter.
 pub fn zoom_window_m(series: &RunSeries) -> (f64, f64) {
-    let (from_m, to_m) = series.curve_body_m[0];
+    let (from_m, to_m) = series
+        .curve_body_clipped_m(0)
+        .unwrap_or(series.curve_body_m[0]);
     let half = 0.5 * ZOOM_LENGTH_M.min(to_m - from_m);
     let middle = 0.5 * (from_m + to_m);
     (middle - half, middle + half)
@@ -47,7 +49,7 @@ pub fn distance_figure(series: &RunSeries) -> Figure {
     for (row, (wheelset, role)) in SHOWN_WHEELSETS.iter().enumerate() {
         for (column, rail) in Rail::BOTH.iter().enumerate() {
             let letter = char::from(b'a' + (2 * row + column) as u8);
-            let mut bands = vec![curve_body_band(series, *wheelset)];
+            let mut bands: Vec<Band> = curve_body_band(series, *wheelset).into_iter().collect();
             if *wheelset == 0 {
                 bands.push(Band {
                     label: "zoom window".into(),
@@ -144,14 +146,15 @@ fn wheel_lines(
     ]
 }
 
-fn curve_body_band(series: &RunSeries, wheelset: usize) -> Band {
-    let (from, to) = series.curve_body_m[wheelset];
-    Band {
+/// The wheelset's curve body as a band, clipped to the samples; none if it lies outside.
+fn curve_body_band(series: &RunSeries, wheelset: usize) -> Option<Band> {
+    let (from, to) = series.curve_body_clipped_m(wheelset)?;
+    Some(Band {
         label: format!("curve body (wheelset {})", wheelset + 1),
         colour: CURVE_BODY_COLOUR,
         from,
         to,
-    }
+    })
 }
 
 /// Gives every panel the y range that `fit` finds for all their lines together.

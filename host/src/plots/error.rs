@@ -45,10 +45,12 @@ pub enum PlotError {
         /// What it must be, e.g. `a finite number > 0`.
         expected: &'static str,
     },
-    /// A curve-body range is empty, inverted or outside the distance samples.
+    /// A curve-body range is not finite and increasing, or (the leading wheelset's) holds
+    /// fewer than [`super::MIN_SAMPLES`] distance samples.
     #[error(
-        "figure input: curve_body_m[{wheelset}] = {from_m}..{to_m} m does not lie inside the \
-         distance samples {first_m}..{last_m} m"
+        "figure input: curve_body_m[{wheelset}] = {from_m}..{to_m} m is not an increasing \
+         range{}, with distance samples {first_m}..{last_m} m",
+        if *wheelset == 0 { " holding enough samples" } else { "" }
     )]
     CurveBody {
         /// The wheelset, 0-based (0 leads).

@@ -61,7 +61,9 @@ pub struct RunSeries<'a> {
     /// For each wheelset (0 leads), the range of `distance_m` (m, car-body distance) over
     /// which that wheelset runs on the circular arc. The caller accounts for the wheelsets'
     /// offsets from the car body's centre; the figures shade it, zoom into wheelset 0's
-    /// and take the spectrum over wheelset 0's.
+    /// and take the spectrum over wheelset 0's. Each is clipped to the samples (a short
+    /// run may end before the trailing wheelsets leave the arc); wheelset 0's must keep at
+    /// least [`MIN_SAMPLES`] of them.
     pub curve_body_m: [(f64, f64); WHEELSETS],
     /// Sleeper-passing frequency V / sleeper spacing, Hz (> 0), marked on the spectra.
     pub sleeper_passing_hz: f64,
@@ -80,6 +82,16 @@ impl RunSeries<'_> {
             (CurveDirection::Left, Rail::Low) | (CurveDirection::Right, Rail::High) => 0,
         };
         2 * wheelset + right
+    }
+
+    /// `curve_body_m[wheelset]` clipped to the sampled distances, or `None` if they do
+    /// not overlap.
+    pub fn curve_body_clipped_m(&self, wheelset: usize) -> Option<(f64, f64)> {
+        let (from_m, to_m) = self.curve_body_m[wheelset];
+        let first_m = self.distance_m.first().copied()?;
+        let last_m = self.distance_m.last().copied()?;
+        let (from_m, to_m) = (from_m.max(first_m), to_m.min(last_m));
+        (from_m < to_m).then_some((from_m, to_m))
     }
 
     /// The indices of the samples whose distance lies in `[from_m, to_m]`.
@@ -147,10 +159,11 @@ impl RunSeries<'_> {
     fn check_curve_body(&self, wheelset: usize, from_m: f64, to_m: f64) -> Result<(), PlotError> {
         let first_m = self.distance_m[0];
         let last_m = self.distance_m[self.distance_m.len() - 1];
-        // NOTE: the spectrum of the curve body needs samples in it, not just an ordered
-        // range: require MIN_SAMPLES of them.
-        let inside = from_m >= first_m && to_m <= last_m && from_m < to_m;
-        if !inside || self.index_range(from_m, to_m).len() < MIN_SAMPLES {
+        let ordered = from_m.is_finite() && to_m.is_finite() && from_m < to_m;
+        // NOTE: the zoom and the spectrum of the leading wheelset's curve body need samples
+        // in it, not just an ordered range: require MIN_SAMPLES of them.
+        let enough = wheelset != 0 || self.index_range(from_m, to_m).len() >= MIN_SAMPLES;
+        if !(ordered && enough) {
             return Err(PlotError::CurveBody {
                 wheelset,
                 from_m,

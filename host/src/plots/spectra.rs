@@ -48,7 +48,7 @@ pub fn spectrum_figure(series: &RunSeries) -> Figure {
         .zip(['a', 'b'])
         .map(|(rail, letter)| rail_panel(series, *rail, letter, x_max_hz))
         .collect();
-    let (from_m, to_m) = series.curve_body_m[0];
+    let (from_m, to_m) = leading_curve_body_m(series);
     Figure {
         stem: "spectrum",
         title: format!(
@@ -108,9 +108,16 @@ fn rail_panel(series: &RunSeries, rail: Rail, letter: char, x_max_hz: f64) -> Pa
     }
 }
 
+/// The leading wheelset's curve body, clipped to the samples.
+fn leading_curve_body_m(series: &RunSeries) -> (f64, f64) {
+    series
+        .curve_body_clipped_m(0)
+        .unwrap_or(series.curve_body_m[0])
+}
+
 /// The leading wheelset's creep force factor on `rail`, over its curve body.
 fn leading_curve_body<'a>(series: &RunSeries<'a>, rail: Rail) -> &'a [f64] {
-    let (from_m, to_m) = series.curve_body_m[0];
+    let (from_m, to_m) = leading_curve_body_m(series);
     let wheel = series.wheel_index(0, rail);
     &series.creep_force_factor[wheel][series.index_range(from_m, to_m)]
 }

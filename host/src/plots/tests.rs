@@ -272,11 +272,15 @@ fn bad_series_are_typed_errors() {
     let e = build_figures(&run.series()).unwrap_err();
     assert!(e.to_string().contains("distance_m[7]"), "{e}");
     let mut run = Synthetic::new();
-    run.curve_body_m[2] = (50.0, 80.0);
+    run.curve_body_m[2] = (50.0, 40.0);
     assert!(matches!(
         build_figures(&run.series()),
         Err(PlotError::CurveBody { wheelset: 2, .. })
     ));
+    run.curve_body_m[2] = (40.0, 50.0);
+    run.curve_body_m[0] = (70.0, 90.0);
+    let e = build_figures(&run.series()).unwrap_err();
+    assert!(matches!(e, PlotError::CurveBody { wheelset: 0, .. }), "{e}");
     let run = Synthetic::new();
     let mut s = run.series();
     s.sample_hz = 0.0;
@@ -546,4 +550,20 @@ fn jagged_lines_spiked_out_of_their_panels() {
         0,
         "data pixels below the bottom axes"
     );
+}
+
+/// A short run that ends before the trailing wheelsets leave the arc: their curve bodies
+/// are shaded up to the last sample, and one wholly past the end gets no band.
+#[test]
+fn curve_bodies_past_the_end_are_clipped() {
+    let mut run = Synthetic::new();
+    let last = *run.distance_m.last().unwrap();
+    run.curve_body_m[1] = (60.0, 90.0);
+    run.curve_body_m[2] = (70.0, 90.0);
+    let figures = build_figures(&run.series()).unwrap();
+    let bands = |panel: usize| &figures[0].panels[panel].bands;
+    assert_eq!((bands(2)[0].from, bands(2)[0].to), (60.0, last));
+    assert_eq!(bands(0)[0].to, 50.0, "the leading wheelset's is whole");
+    // Wheelset 3 is in no panel; its range only has to be ordered.
+    assert_eq!(bands(3).len(), 1);
 }

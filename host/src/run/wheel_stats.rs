@@ -50,6 +50,9 @@ pub struct WheelSummary {
     pub wavelength_m: Option<f64>,
     /// Peak creep force factor on the curve.
     pub max_creep_force_factor: f64,
+    /// Oscillation of the creep force factor on the arc: RMS about its least-squares line
+    /// (the amplitude measure of the μk study).
+    pub creep_force_oscillation: f64,
     /// Minimum of (saturation value − creep force factor) on the curve; ≤ 0 where it
     /// saturates.
     pub min_saturation_margin: f64,
@@ -124,12 +127,40 @@ impl WheelStats {
             dominant_hz: dominant,
             wavelength_m: dominant.map(|f| wavelength_m(speed_mps, f)),
             max_creep_force_factor: self.max_creep_force_factor,
+            creep_force_oscillation: detrended_rms(&self.arc_cff),
             min_saturation_margin: self.min_saturation_margin,
             max_flange_normal_n: self.max_flange_normal_n,
             first_slip_m: self.first_slip_m,
             last_slip_m: self.last_slip_m,
         }
     }
+}
+
+/// RMS of `x` about its least-squares straight line (0 for fewer than 3 samples).
+pub fn detrended_rms(x: &[f64]) -> f64 {
+    let n = x.len();
+    if n < 3 {
+        return 0.0;
+    }
+    let nf = n as f64;
+    let mean_t = (nf - 1.0) / 2.0;
+    let mean_x = x.iter().sum::<f64>() / nf;
+    let (mut sxt, mut stt) = (0.0, 0.0);
+    for (k, &v) in x.iter().enumerate() {
+        let dt = k as f64 - mean_t;
+        sxt += dt * (v - mean_x);
+        stt += dt * dt;
+    }
+    let slope = sxt / stt;
+    let ss: f64 = x
+        .iter()
+        .enumerate()
+        .map(|(k, &v)| {
+            let r = v - mean_x - slope * (k as f64 - mean_t);
+            r * r
+        })
+        .sum();
+    (ss / nf).sqrt()
 }
 
 #[cfg(test)]
@@ -178,6 +209,18 @@ mod tests {
         s.observe(&wheel(true, 0.3, 0.3), -0.1, 0.1, false);
         s.observe(&wheel(true, 0.3, 0.3), 0.0, 0.1, true);
         assert_eq!(s.summary(1, "low", 1000.0, 13.9).slip_events, 0);
+    }
+
+    #[test]
+    fn the_oscillation_of_a_sine_on_a_ramp_is_its_rms() {
+        let x: Vec<f64> = (0..20_000)
+            .map(|k| {
+                let t = f64::from(k) / 2000.0;
+                0.1 + 0.01 * t + 0.05 * (2.0 * std::f64::consts::PI * 23.5 * t).sin()
+            })
+            .collect();
+        // A / √2 for a sinusoid; the ramp is removed.
+        assert!((detrended_rms(&x) - 0.05 / 2f64.sqrt()).abs() < 2e-4);
     }
 
     #[test]

@@ -1,0 +1,106 @@
+//! `railslip report --out FILE.md`: every built-in paper scenario run, and the paper's
+//! findings set against railslip's, marked reproduced or not, with the frequencies and
+//! wavelengths and the calibrated parameters.
+
+pub mod findings;
+pub mod runs;
+
+use std::fmt::Write as _;
+
+use railslip_core::params::{CALIBRATED_CENTRE_BOWL_MU, CALIBRATED_WEDGE_MU};
+
+pub use self::findings::{Finding, Results, evaluate};
+use crate::run::Summary;
+
+/// The calibrated parameters and why (the values live in core's `WagonParams`).
+pub fn calibrated() -> Vec<(String, String)> {
+    vec![
+        (
+            "wagon.wheelset.axle_roll_bending_n_m_per_rad, axle_yaw_bending_n_m_per_rad = 2.642e7 N m/rad".into(),
+            "2EI/b0 for a Ø 0.165 m axle: the wheel-roll DOF turns a wheel about the wheelset \
+             centre, so each half axle is a cantilever whose tip both tilts and deflects. The \
+             earlier EI/(2b0) = 6.6e6 counted the tilt alone; with it, flange forces bent the \
+             wheels by ~6 mrad and drove a speed-independent 28 Hz wheel-bounce limit cycle on \
+             every curve (normal force swinging ±70 %)."
+                .into(),
+        ),
+        (
+            format!("wagon.centre_bowl.mu = {CALIBRATED_CENTRE_BOWL_MU}"),
+            "low end of the documented dry range 0.2–0.4. With 0.4 the bogie rotation \
+             resistance makes the trailing wheelset slip on the 240 m curve (5 of 8 wheels \
+             in a sweep of wedge μ 0.3/0.4 × side-bearer preload 20/30 kN) and the leading \
+             one slip over 1.6–13 m on the 420 m curve; 0.2 separates leading from trailing \
+             as the paper's Figure 3 does."
+                .into(),
+        ),
+        (
+            format!("wagon.wedge.mu = {CALIBRATED_WEDGE_MU}"),
+            "top of the documented 0.3–0.4 range: fewer micro-slips of the leading wheelset \
+             on the 420 m curve (4 against 19 events at side-bearer preload 20 kN)."
+                .into(),
+        ),
+    ]
+}
+
+/// The report as Markdown.
+pub fn markdown(summaries: &[Summary], findings: &[Finding]) -> String {
+    let mut md = String::new();
+    let reproduced = findings.iter().filter(|f| f.reproduced).count();
+    let _ = writeln!(md, "# railslip against the paper\n");
+    let _ = writeln!(
+        md,
+        "railslip {} ran {} scenarios. It reproduces {reproduced} of the paper's {} findings \
+         checked here. A finding counts as reproduced only if the check below passes. \
+         Nothing was tuned beyond the calibrated parameters listed at the end.\n",
+        env!("CARGO_PKG_VERSION"),
+        summaries.len(),
+        findings.len()
+    );
+    let _ = writeln!(md, "## Findings\n");
+    let _ = writeln!(md, "| # | scenario | paper | railslip | reproduced |");
+    let _ = writeln!(md, "|---|---|---|---|---|");
+    for f in findings {
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} |",
+            f.id,
+            f.scenarios,
+            f.paper,
+            f.railslip,
+            if f.reproduced { "yes" } else { "**no**" }
+        );
+    }
+    let _ = writeln!(md, "\n## Frequencies and wavelengths (leading wheelset)\n");
+    let _ = writeln!(
+        md,
+        "| scenario | speed (m/s) | sleeper passing (Hz) | high rail (Hz) | λ high (m) | low rail (Hz) | λ low (m) |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|");
+    let opt = |x: Option<f64>, p: usize| x.map_or_else(|| "–".to_string(), |v| format!("{v:.p$}"));
+    for s in summaries {
+        let w = |side: &str| s.wheels.iter().find(|w| w.wheelset == 1 && w.side == side);
+        let (h, l) = (w("high"), w("low"));
+        let _ = writeln!(
+            md,
+            "| {} | {:.2} | {:.2} | {} | {} | {} | {} |",
+            s.scenario,
+            s.speed_m_s,
+            s.sleeper_passing_hz,
+            opt(h.and_then(|w| w.dominant_hz), 2),
+            opt(h.and_then(|w| w.wavelength_m), 3),
+            opt(l.and_then(|w| w.dominant_hz), 2),
+            opt(l.and_then(|w| w.wavelength_m), 3),
+        );
+    }
+    let _ = writeln!(md, "\n## Calibrated parameters\n");
+    for (what, why) in calibrated() {
+        let _ = writeln!(md, "- `{what}`: {why}");
+    }
+    let _ = writeln!(
+        md,
+        "\nEvery other value is from physics-data.md, with its provenance in core's \
+         parameter docs. The paper's own wagon table (its Appendix) could not be read, so \
+         parameter-for-parameter agreement with the paper's model is not claimed.\n"
+    );
+    md
+}
