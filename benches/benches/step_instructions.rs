@@ -31,7 +31,7 @@ fn paper_sim() -> Box<PaperSim> {
 }
 
 #[library_benchmark]
-#[bench::paper_240m(setup = paper_sim())]
+#[bench::paper_240m(args = (), setup = paper_sim)]
 fn thousand_steps(mut sim: Box<PaperSim>) -> u64 {
     for _ in 0..STEPS {
         black_box(sim.step().expect("step"));

@@ -1,6 +1,7 @@
 //! Bit-exact determinism (issue 7): the same scenario gives the same state hash at every
-//! checkpoint run twice in one process, in two threads at once, and in two processes; and
-//! the built-in paper scenarios reproduce the golden hashes checked in at
+//! checkpoint run twice in one process, in two threads at once, and in two processes; the
+//! CLI's snapshot and resume, each in its own process, add up to the uninterrupted run;
+//! and the built-in paper scenarios reproduce the golden hashes checked in at
 //! `tests/golden/state_hashes.json`.
 //!
 //! # Regenerating the golden hashes
@@ -20,6 +21,7 @@ use std::path::PathBuf;
 use std::process::Command;
 
 use railslip::scenario::{Scenario, builtin};
+use railslip_tests::{railslip_json, railslip_rejects};
 use serde_json::{Value, json};
 
 /// Step counts at which the determinism tests compare hashes.
@@ -132,6 +134,50 @@ fn child_prints_hashes() {
     {
         println!("state_hash {n} {}", hex(h));
     }
+}
+
+/// The CLI, in three processes: `run --steps K --snapshot FILE`, then `run --resume FILE
+/// --steps M`, gives the `state_hash` of `run --steps K+M`; a damaged file is refused.
+#[test]
+fn cli_snapshot_then_resume_equals_the_uninterrupted_run() {
+    let dir = std::env::temp_dir().join(format!("railslip-determinism-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let p = |name: &str| dir.join(name).display().to_string();
+    let hash = |v: &Value| v["state_hash"].as_str().expect("state_hash").to_owned();
+    let run = |args: &[&str]| {
+        let mut all = vec!["run"];
+        all.extend_from_slice(args);
+        all.push("--quiet");
+        railslip_json(&all)
+    };
+    let first = run(&[
+        "paper-240m",
+        "--steps",
+        "1500",
+        "--snapshot",
+        &p("k.snap"),
+        "--out",
+        &p("k"),
+    ]);
+    let resumed = run(&["--resume", &p("k.snap"), "--steps", "700", "--out", &p("m")]);
+    let straight = run(&["paper-240m", "--steps", "2200", "--out", &p("km")]);
+    assert_ne!(hash(&first), hash(&straight));
+    assert_eq!(hash(&resumed), hash(&straight));
+    let mut bytes = std::fs::read(p("k.snap")).expect("snapshot file");
+    let last = bytes.len() - 30;
+    bytes[last] ^= 0x01;
+    std::fs::write(p("bad.snap"), &bytes).expect("write");
+    let e = railslip_rejects(&[
+        "run",
+        "--resume",
+        &p("bad.snap"),
+        "--steps",
+        "1",
+        "--out",
+        &p("x"),
+    ]);
+    assert!(e.contains("bad.snap") && e.contains("corrupt"), "{e}");
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// Every built-in scenario's hashes at [`GOLDEN_STEPS`], computed on two threads.

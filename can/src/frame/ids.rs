@@ -62,6 +62,10 @@ impl Message {
 
 /// Makes a [`StandardId`] in a const context. Only used to build the `static` tables, so
 /// a bad identifier stops the build rather than the program.
+#[allow(
+    clippy::panic,
+    reason = "evaluated only in `static` initialisers, at compile time"
+)]
 pub(crate) const fn sid(id: u16) -> StandardId {
     match StandardId::new(id) {
         Some(s) => s,

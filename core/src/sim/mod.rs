@@ -161,8 +161,9 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
             output: StepOutput::default(),
             fault: None,
         };
-        sim.check_stability()?;
+        // NOTE: after the statics: the check needs the static wheel loads.
         equilibrium::settle(&mut sim)?;
+        sim.check_stability()?;
         sim.initial = (sim.state, *sim.track.state());
         sim.write_output(false);
         Ok(sim)
@@ -264,7 +265,9 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
         let rail = &self.params.track.rail;
         let window_m = self.track.window_length_m();
         let rail_mass_kg = rail.density_kg_m3 * rail.area_m2 * window_m / MODES as f64;
-        let peak_load_n = 4.0 * self.static_load_n.iter().fold(0.0_f64, |m, &x| m.max(x));
+        // Twice the static load: the dynamic peaks of the paper's curves (flange contact on
+        // the 240 m curve) stay below it.
+        let peak_load_n = 2.0 * self.static_load_n.iter().fold(0.0_f64, |m, &x| m.max(x));
         let k = self.laws.at(Side::Left, crate::contact::table::CENTRE, 0.0)[0];
         let g = k.approach_m_per_n23;
         let stiffness = 1.5 * libm::cbrt(peak_load_n) / g;

@@ -147,9 +147,6 @@ fn stop_flag() -> Result<Arc<AtomicBool>, HostError> {
 pub fn hil(args: &HilArgs, json: bool) -> Result<(), HostError> {
     let config = args.config();
     config.check()?;
-    if args.step_hz == 0 {
-        return Err(HilError::Config("--step-hz must be positive".into()).into());
-    }
     // NOTE: the interface first, so that a missing one fails before the plant is built.
     let bus = SocketCan::open(&args.iface).map_err(HilError::from)?;
     let plant = build_plant(&args.scenario, args.step_hz)?;

@@ -33,7 +33,7 @@ pub struct SweepArgs {
     /// Number of shards N (default: $SLURM_ARRAY_TASK_COUNT, else 1).
     #[arg(long, value_name = "N")]
     pub shard_count: Option<usize>,
-    /// Worker threads (default: all cores).
+    /// Worker threads (default: $SLURM_CPUS_PER_TASK, else all cores).
     #[arg(long, value_name = "J")]
     pub jobs: Option<usize>,
 }
@@ -113,7 +113,14 @@ pub fn run(args: &SweepArgs, json: bool) -> Result<(), HostError> {
     let jobs = match args.jobs {
         Some(0) => return Err(usage("--jobs must be at least 1")),
         Some(j) => j,
-        None => std::thread::available_parallelism().map_or(1, std::num::NonZero::get),
+        // NOTE: without cgroups a Slurm task sees every core; its allocation is this.
+        None => std::env::var("SLURM_CPUS_PER_TASK")
+            .ok()
+            .and_then(|v| v.trim().parse().ok())
+            .filter(|&j: &usize| j > 0)
+            .unwrap_or_else(|| {
+                std::thread::available_parallelism().map_or(1, std::num::NonZero::get)
+            }),
     };
     let base = Scenario::resolve(base)?;
     let report = sweep::run(&base, &params, out, &SweepOptions { shard, jobs })?;

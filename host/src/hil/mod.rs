@@ -169,11 +169,16 @@ impl HilConfig {
     /// `force_bus_load`.
     pub fn check(&self) -> Result<(), HilError> {
         self.limit()?;
-        if !(self.bitrate.is_finite() && self.bitrate > 0.0) {
-            return Err(HilError::Config(format!(
-                "--bitrate {} must be positive",
-                self.bitrate
-            )));
+        let rates = [
+            ("--bitrate", Some(self.bitrate)),
+            ("--data-bitrate", self.fd_data_bitrate),
+        ];
+        for (name, rate) in rates {
+            if let Some(v) = rate
+                && !(v.is_finite() && v > 0.0)
+            {
+                return Err(HilError::Config(format!("{name} {v} must be positive")));
+            }
         }
         let load = self.bus_load().load_fraction;
         if load > LOAD_LIMIT && !self.force_bus_load {
@@ -279,7 +284,11 @@ pub fn run<T: Transport>(
         session.send_status(true)?;
     }
     let wall_s = (pacing::now_ns() - t0) as f64 / 1e9;
-    let (c, recorded, plant) = session.finish()?;
+    let session::Finished {
+        counters: c,
+        recorded,
+        plant,
+    } = session.finish()?;
     let q = |p: f64| jitter.as_ref().and_then(|j| j.quantile_ns(p));
     Ok(HilReport {
         mode: if config.lockstep {

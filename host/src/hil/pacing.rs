@@ -32,6 +32,14 @@ pub fn sleep_until(deadline_ns: u64) {
     );
 }
 
+/// Asks the kernel to wake this thread on time: Linux lets a normal thread's timed sleep
+/// end up to 50 µs late by default (the timer slack, prctl(2), so that wake-ups can be
+/// batched), half a 100 µs step period. 1 ns is the smallest slack it accepts. Failure
+/// only leaves the default, so it is ignored.
+pub fn tighten_timer_slack() {
+    let _ = nix::sys::prctl::set_timerslack(1);
+}
+
 /// Wake-up lateness of every step, ns: how long after its deadline the step started.
 /// Preallocated (1 ns … 10 s at 3 significant digits), so recording never allocates.
 #[derive(Debug)]

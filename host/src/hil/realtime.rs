@@ -15,7 +15,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use railslip_can::Transport;
 use railslip_can::busload::status_every_ticks;
 
-use super::pacing::{Jitter, now_ns, sleep_until};
+use super::pacing::{Jitter, now_ns, sleep_until, tighten_timer_slack};
 use super::session::Session;
 use super::{HilError, Limit};
 
@@ -37,6 +37,7 @@ pub fn run<T: Transport>(
     let period_ns = 1_000_000_000 / step_hz;
     let status_every = status_every_ticks((step_hz / decimation) as f64);
     let mut jitter = Jitter::new();
+    tighten_timer_slack();
     session.send_status(true)?;
     let start = now_ns() + LEAD_NS;
     for k in 0u64.. {

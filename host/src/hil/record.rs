@@ -7,9 +7,9 @@
 //!
 //! `t_s` is seconds since the first frame of the file (send time for `hil`, receive time for
 //! `rig`, capture time for `decode`); `id` is the 11-bit identifier; `signals` are the
-//! physical values exactly as a DBC decoder reads them from the frame's bytes (raw · factor
-//! + offset, in DBC signal order; whole-number signals as integers); `data` is the payload
-//! in hex, so byte-for-byte comparisons need no decoding.
+//! physical values exactly as a DBC decoder reads them from the frame's bytes (raw times
+//! factor, plus offset; in DBC signal order; whole-number signals as integers); `data` is
+//! the payload in hex, so byte-for-byte comparisons need no decoding.
 //!
 //! [`Recorder`] writes on its own thread: the real-time loop only hands it a frame and a
 //! time through a bounded channel (preallocated; a full channel blocks, it never drops).
@@ -120,7 +120,7 @@ impl Recorder {
         let first = *self.first_ns.get_or_insert(at_ns);
         if let Some(tx) = &self.tx {
             // NOTE: fails only if the writer thread died (disk error); `finish` reports it.
-            let _ = tx.send((at_ns - first, frame));
+            let _ = tx.send((at_ns.saturating_sub(first), frame));
         }
     }
 

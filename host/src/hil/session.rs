@@ -47,6 +47,16 @@ pub struct Counters {
     pub overruns: u64,
 }
 
+/// What is left of a session when it ends.
+pub struct Finished {
+    /// The final counters.
+    pub counters: Counters,
+    /// JSON lines the recorder wrote, if there was one.
+    pub recorded: Option<u64>,
+    /// The plant, in its final state.
+    pub plant: Box<dyn Plant>,
+}
+
 /// The plant on a bus.
 pub struct Session<T: Transport> {
     plant: Box<dyn Plant>,
@@ -125,14 +135,18 @@ impl<T: Transport> Session<T> {
             .map_err(|e| self.bus_error(&e))
     }
 
-    /// Ends the session: stops the recorder and returns its line count.
+    /// Ends the session: stops the recorder.
     ///
     /// # Errors
     ///
     /// The recorder's write error.
-    pub fn finish(mut self) -> Result<(Counters, Option<u64>, Box<dyn Plant>), HilError> {
-        let lines = self.recorder.take().map(Recorder::finish).transpose()?;
-        Ok((self.counters, lines, self.plant))
+    pub fn finish(mut self) -> Result<Finished, HilError> {
+        let recorded = self.recorder.take().map(Recorder::finish).transpose()?;
+        Ok(Finished {
+            counters: self.counters,
+            recorded,
+            plant: self.plant,
+        })
     }
 
     /// Takes in one received frame. Returns the sequence number if it was a `SYNC`.
@@ -177,7 +191,14 @@ impl<T: Transport> Session<T> {
         match c {
             Control::Reset => self.plant.reset(),
             Control::Snapshot => {
-                self.snapshot_len = self.plant.snapshot(&mut self.snapshot).ok();
+                let mut taken = self.plant.snapshot(&mut self.snapshot);
+                if taken.is_err() {
+                    // The state outgrew the buffer (postcard varints): grow it, between
+                    // steps, and take the snapshot again.
+                    self.snapshot.resize(2 * self.plant.snapshot_len(), 0);
+                    taken = self.plant.snapshot(&mut self.snapshot);
+                }
+                self.snapshot_len = taken.ok();
             }
             Control::Restore => {
                 let Some(n) = self.snapshot_len else {

@@ -559,11 +559,15 @@ fn curve_bodies_past_the_end_are_clipped() {
     let mut run = Synthetic::new();
     let last = *run.distance_m.last().unwrap();
     run.curve_body_m[1] = (60.0, 90.0);
-    run.curve_body_m[2] = (70.0, 90.0);
+    let f = distance_figure(&run.series());
+    let band = &f.panels[2].bands[0];
+    assert_eq!((band.from, band.to), (60.0, last));
+    assert_eq!(
+        f.panels[0].bands[0].to, 50.0,
+        "the leading wheelset's is whole"
+    );
+    run.curve_body_m[1] = (70.0, 90.0);
     let figures = build_figures(&run.series()).unwrap();
-    let bands = |panel: usize| &figures[0].panels[panel].bands;
-    assert_eq!((bands(2)[0].from, bands(2)[0].to), (60.0, last));
-    assert_eq!(bands(0)[0].to, 50.0, "the leading wheelset's is whole");
-    // Wheelset 3 is in no panel; its range only has to be ordered.
-    assert_eq!(bands(3).len(), 1);
+    assert!(figures[0].panels[2].bands.is_empty());
+    assert!(figures[0].panels[3].bands.is_empty());
 }

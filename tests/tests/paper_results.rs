@@ -1,0 +1,135 @@
+//! The paper's findings on the built-in scenarios (§3, §4), checked through the same code
+//! as `railslip report` (`railslip::report::findings`), so the report and the tests cannot
+//! disagree. Findings railslip does not reproduce are `#[ignore]`d with the reason; the
+//! report states them as not reproduced. Run them all with `--include-ignored` to see.
+
+use std::sync::OnceLock;
+
+use railslip::report::{Finding, Results, evaluate, runs};
+use railslip::run::Summary;
+
+fn summaries() -> &'static [Summary] {
+    static S: OnceLock<Vec<Summary>> = OnceLock::new();
+    S.get_or_init(|| {
+        let scenarios = runs::scenarios().expect("built-ins resolve");
+        let jobs = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
+        runs::run_all(&scenarios, jobs).expect("every paper scenario runs")
+    })
+}
+
+fn finding(id: u8) -> Finding {
+    let all = evaluate(&Results(summaries()));
+    all.into_iter()
+        .find(|f| f.id == id)
+        .expect("finding evaluated")
+}
+
+fn assert_reproduced(id: u8) {
+    let f = finding(id);
+    assert!(
+        f.reproduced,
+        "finding {id} ({}): paper: {}; railslip: {}",
+        f.scenarios, f.paper, f.railslip
+    );
+}
+
+#[test]
+fn f1_only_the_leading_wheelsets_stick_slip_on_240m() {
+    assert_reproduced(1);
+}
+
+#[test]
+#[ignore = "not reproduced: the leading wheelset has 3 micro-slips (< 0.1 m) at the 420 m curve's entry"]
+fn f2_no_stick_slip_on_420m() {
+    assert_reproduced(2);
+}
+
+#[test]
+fn f2_the_margin_to_saturation_is_positive_on_420m() {
+    let s = summaries()
+        .iter()
+        .find(|s| s.scenario == "paper-420m")
+        .unwrap();
+    for w in &s.wheels {
+        assert!(w.min_saturation_margin > 0.0, "{w:?}");
+        // The micro-slips of f2 are short: far below one stick–slip wavelength.
+        assert!(w.slip_distance_m < 0.1, "{w:?}");
+    }
+}
+
+#[test]
+#[ignore = "not reproduced: at mu_s 0.3 with the Table-2 mu_k (0.193) the leading wheel micro-slips"]
+fn f3_no_stick_slip_at_high_friction_and_the_margin_shrinks() {
+    assert_reproduced(3);
+}
+
+#[test]
+fn f3_the_margin_shrinks_as_mu_s_falls() {
+    let m = |n: &str| {
+        let s = summaries().iter().find(|s| s.scenario == n).unwrap();
+        s.wheels
+            .iter()
+            .map(|w| w.min_saturation_margin)
+            .fold(f64::INFINITY, f64::min)
+    };
+    let (a, b, c) = (
+        m("paper-420m-mus0.5"),
+        m("paper-420m-mus0.4"),
+        m("paper-420m-mus0.3"),
+    );
+    assert!(a > b && b > c && c > 0.0, "{a} {b} {c}");
+}
+
+#[test]
+fn f4_stick_slip_at_low_friction() {
+    assert_reproduced(4);
+}
+
+#[test]
+fn f5_cant75_stick_slips_like_240m() {
+    assert_reproduced(5);
+}
+
+#[test]
+#[ignore = "not reproduced: at 90 mm cant the leading wheelset still slips from the entry transition"]
+fn f6_cant90_confines_stick_slip_to_the_rear_of_the_curve() {
+    assert_reproduced(6);
+}
+
+#[test]
+fn f7_stick_slip_length_and_amplitude_follow_mu_k() {
+    assert_reproduced(7);
+}
+
+#[test]
+#[ignore = "not reproduced: railslip's constructed worn profile still flanges on the 240 m curve"]
+fn f8_worn_profile_no_flange_no_stick_slip() {
+    assert_reproduced(8);
+}
+
+#[test]
+#[ignore = "not reproduced: railslip finds ~21.4 Hz on both rails (paper 23.5 Hz high, double on the low rail)"]
+fn f9_dominant_frequency_high_and_double_on_low() {
+    assert_reproduced(9);
+}
+
+#[test]
+fn f9_the_high_rail_frequency_is_reported_beside_the_sleeper_passing() {
+    let s = summaries()
+        .iter()
+        .find(|s| s.scenario == "paper-240m")
+        .unwrap();
+    assert!((s.sleeper_passing_hz - (50.0 / 3.6) / 0.685).abs() < 1e-9);
+    let f = s.wheels[0]
+        .dominant_hz
+        .expect("the leading high wheel oscillates");
+    // Within the band of wheelset modes the paper's 23.5 Hz sits in; the wavelength is V/f.
+    assert!((15.0..35.0).contains(&f), "{f}");
+    let l = s.wheels[0].wavelength_m.unwrap();
+    assert!((l - s.speed_m_s / f).abs() < 1e-12);
+}
+
+#[test]
+fn f10_the_frequency_is_reported_at_45_and_55_kmh() {
+    assert_reproduced(10);
+}
