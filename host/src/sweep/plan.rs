@@ -4,6 +4,9 @@
 use crate::HostError;
 use crate::scenario::Scenario;
 
+/// The pseudo-key that sweeps the base scenario itself.
+pub const SCENARIO_KEY: &str = "scenario";
+
 /// One swept parameter and its values, as given.
 #[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Param {
@@ -70,10 +73,15 @@ pub fn cases(base: &Scenario, params: &[Param]) -> Result<Vec<Case>, HostError> 
             rest /= n;
         }
         let mut scenario = base.clone();
-        for (k, v) in &values {
+        // NOTE: `scenario=NAME|FILE` swaps the base itself, so one sweep can cover several
+        // built-ins (the paper-scenario benchmark does); it applies before the other keys.
+        if let Some((_, v)) = values.iter().find(|(k, _)| k == SCENARIO_KEY) {
+            scenario = Scenario::resolve(v)?;
+        }
+        for (k, v) in values.iter().filter(|(k, _)| k != SCENARIO_KEY) {
             scenario = scenario.with(k, v)?;
         }
-        scenario.name = format!("{}#{id}", base.name);
+        scenario.name = format!("{}#{id}", scenario.name);
         out.push(Case {
             id,
             values,
@@ -112,6 +120,13 @@ mod tests {
         assert_eq!(c[5].scenario.params.speed_mps, 55.0 / 3.6);
         let s: Vec<usize> = shard(c, 1, 4).iter().map(|c| c.id).collect();
         assert_eq!(s, [1, 5]);
+        let c = cases(
+            &base,
+            &[Param::parse("scenario=paper-420m,paper-240m-worn").unwrap()],
+        )
+        .unwrap();
+        assert_eq!(c[0].scenario.params.curve.radius_m, 420.0);
+        assert_eq!(c[1].scenario.wheel_profile, "worn");
     }
 
     #[test]
