@@ -110,5 +110,9 @@ impl Record {
 
 /// `w1l`, `w1r`, `w2l`, … for wheel index `i`.
 pub fn wheel_label(i: usize) -> String {
-    format!("w{}{}", i / 2 + 1, if i % 2 == 0 { 'l' } else { 'r' })
+    format!(
+        "w{}{}",
+        i / 2 + 1,
+        if i.is_multiple_of(2) { 'l' } else { 'r' }
+    )
 }

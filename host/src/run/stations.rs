@@ -72,7 +72,7 @@ pub fn left_is_high(p: &SimParams) -> bool {
 
 /// "high" or "low" for wheel index `i` (order 1L, 1R, 2L, …).
 pub fn rail_of(p: &SimParams, i: usize) -> &'static str {
-    let left = i % 2 == 0;
+    let left = i.is_multiple_of(2);
     if left == left_is_high(p) {
         "high"
     } else {

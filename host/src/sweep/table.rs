@@ -56,16 +56,16 @@ pub fn row(id: usize, values: &[(String, String)], summary: &Summary) -> String 
     r.join(",")
 }
 
+/// A table read back: its header line and its (case id, line) rows.
+pub type Table = (String, Vec<(usize, String)>);
+
 /// The rows of an existing `cases.csv` as (case id, line), if the file exists.
 ///
 /// # Errors
 ///
 /// [`HostError::Usage`] if it has another header (another sweep's directory) or a row
 /// without a case number; [`HostError::Write`] if it cannot be read.
-pub fn read(
-    path: &Path,
-    expected_header: Option<&str>,
-) -> Result<Option<(String, Vec<(usize, String)>)>, HostError> {
+pub fn read(path: &Path, expected_header: Option<&str>) -> Result<Option<Table>, HostError> {
     let text = match std::fs::read_to_string(path) {
         Ok(t) => t,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
@@ -78,13 +78,11 @@ pub fn read(
     };
     let mut lines = text.lines();
     let head = lines.next().unwrap_or("").to_string();
-    if let Some(h) = expected_header {
-        if head != h {
-            return Err(HostError::Usage(format!(
-                "{}: its columns are not this sweep's (another sweep's directory?)",
-                path.display()
-            )));
-        }
+    if expected_header.is_some_and(|h| head != h) {
+        return Err(HostError::Usage(format!(
+            "{}: its columns are not this sweep's (another sweep's directory?)",
+            path.display()
+        )));
     }
     let mut rows = Vec::new();
     for (n, line) in lines.enumerate() {
