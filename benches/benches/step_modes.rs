@@ -2,7 +2,8 @@
 //!
 //! 1. criterion: one `step()` of `Simulation<M, 29>` for M = 32 (the full paper model,
 //!    `PaperSim`), 64, 128 and 256 modes per rail field, over the production 30-bay
-//!    window, on the paper's 240 m curve;
+//!    window, on the paper's 240 m curve (at h = 1e-4 s·√(32/M), the largest step
+//!    `new()` accepts at M modes; the work per step does not depend on h);
 //! 2. then each size timed step by step (`railslip::budget::measure`: warm-up, then every
 //!    step on its own into a preallocated histogram), which gives the medians for the
 //!    scaling exponent and the paper model's p99.99 / median and real-time factor.
@@ -47,9 +48,19 @@ fn table() -> ContactTable {
         .expect("core table")
 }
 
+/// The paper case at M modes, with h = 1e-4 s·√(32/M): `new()` checks the explicit
+/// contact coupling against the rail's modal mass per mode, ρA·L_w/M, so h·ω grows as √M
+/// and above 32 modes the production step is refused. The work of a step does not depend
+/// on h, so the scaling is of the same step.
+fn params(modes: usize) -> SimParams {
+    let mut p = SimParams::paper_240m();
+    p.step_s *= (32.0 / modes as f64).sqrt();
+    p
+}
+
 /// `Simulation<M, 29>` on the paper's curve, stepped to [`CURVE_M`].
 fn on_the_curve<const M: usize>(t: &ContactTable) -> Box<dyn Plant> {
-    let mut sim = Box::new(Simulation::<M, 29>::new(SimParams::paper_240m(), t).expect("sim"));
+    let mut sim = Box::new(Simulation::<M, 29>::new(params(M), t).expect("sim"));
     while sim.output().distance_m < CURVE_M {
         sim.step().expect("step");
     }

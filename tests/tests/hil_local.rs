@@ -499,6 +499,14 @@ fn configurations_are_checked_before_anything_runs() {
     let mut c = config(false, 100, None);
     c.duration_s = Some(1.0);
     assert!(matches!(c.check(), Err(HilError::Config(_))), "both limits");
+    // --duration: wall-clock steps in real time, simulated steps in lockstep.
+    c.steps = None;
+    c.duration_s = Some(0.05);
+    assert_eq!(c.limit().unwrap(), hil::Limit::Ticks(500));
+    c.lockstep = true;
+    assert_eq!(c.limit().unwrap(), hil::Limit::Steps(500));
+    c.duration_s = Some(-1.0);
+    assert!(c.limit().is_err());
 }
 
 /// Pause, run, reset, snapshot and restore act between steps, on the session directly.

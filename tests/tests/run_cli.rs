@@ -229,6 +229,35 @@ fn bad_scenarios_name_file_line_and_key_and_leave_nothing() {
 }
 
 #[test]
+fn more_modes_run_at_a_smaller_step_and_are_refused_at_the_default() {
+    let dir = scratch("modes");
+    let file = dir.join("m128.toml");
+    std::fs::write(&file, "modes = 128\n").unwrap();
+    let out = dir.join("out");
+    let err = railslip_rejects(&[
+        "run",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        err.contains("step_s") && err.contains("use step_s <"),
+        "{err}"
+    );
+    std::fs::write(&file, "modes = 128\nstep_s = 5e-5\n").unwrap();
+    let s = railslip_json(&[
+        "run",
+        file.to_str().unwrap(),
+        "--steps",
+        "400",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(s["steps"], 400);
+    assert!((s["sim_s"].as_f64().unwrap() - 0.02).abs() < 1e-12);
+}
+
+#[test]
 fn an_unwritable_output_directory_is_a_clear_error() {
     let out = railslip(&[
         "run",

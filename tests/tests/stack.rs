@@ -29,8 +29,19 @@ fn table() -> ContactTable {
         .expect("core table")
 }
 
-/// Builds `Simulation<M, 29>` here, then steps it 2 000 times (past a window jump, whose
-/// projection is the step's largest stack user) on a 64 KiB thread.
+/// The paper case at M modes, with h = 1e-4 s·√(32/M): `new()` checks the explicit
+/// contact coupling against the rail's modal mass per mode, ρA·L_w/M, so h·ω grows as √M
+/// and above 32 modes the production step is refused. The step's work, and so its stack,
+/// does not depend on h.
+fn params(modes: usize) -> SimParams {
+    let mut p = SimParams::paper_240m();
+    p.step_s *= (32.0 / modes as f64).sqrt();
+    p
+}
+
+/// Builds `Simulation<M, 29>` on a roomy thread, then steps it on a 64 KiB one until past
+/// the first window jump (whose projection is the step's largest stack user), 2 000 steps
+/// at least.
 fn steps_on_a_small_stack<const M: usize>(table: &ContactTable) -> usize {
     let size = size_of::<Simulation<M, 29>>();
     println!("size_of::<Simulation<{M}, 29>>() = {size} bytes");
@@ -39,9 +50,7 @@ fn steps_on_a_small_stack<const M: usize>(table: &ContactTable) -> usize {
     // the stack before the box takes it: a roomy thread of its own, not the test's 2 MiB.
     let mut sim = std::thread::Builder::new()
         .stack_size(CONSTRUCTION_STACK_BYTES)
-        .spawn(move || {
-            Box::new(Simulation::<M, 29>::new(SimParams::paper_240m(), &table).expect("sim"))
-        })
+        .spawn(move || Box::new(Simulation::<M, 29>::new(params(M), &table).expect("sim")))
         .expect("spawn")
         .join()
         .expect("construction thread");
@@ -49,8 +58,12 @@ fn steps_on_a_small_stack<const M: usize>(table: &ContactTable) -> usize {
         .name(format!("step-{M}"))
         .stack_size(STEP_STACK_BYTES)
         .spawn(move || {
-            for _ in 0..2_000 {
+            // NOTE: bounded: the first jump comes after 2.7 m, 5 600 steps at 256 modes.
+            for _ in 0..20_000 {
                 sim.step().expect("step");
+                if sim.track().state().jumps > 0 && sim.state().step >= 2_000 {
+                    break;
+                }
             }
             sim.track().state().jumps
         })

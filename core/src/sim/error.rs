@@ -79,7 +79,9 @@ impl fmt::Display for ConfigError {
                 limit,
             } => write!(
                 f,
-                "step_s = {step_s:e} is above the stability limit: h·ω = {h_omega:.3} ≥ {limit}"
+                "step_s = {step_s:e} is above the stability limit: h·ω = {h_omega:.3} ≥ {limit}; \
+                 use step_s < {:.3e}",
+                step_s * limit / h_omega
             ),
         }
     }

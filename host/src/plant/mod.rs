@@ -8,8 +8,10 @@ use railslip_core::sim::{
 };
 
 /// Mode counts per rail field the host builds (each is one monomorphised [`Simulation`]).
-/// The window has 30 bays (29 sleepers) in every size.
-pub const MODE_COUNTS: [usize; 4] = [16, 32, 64, 128];
+/// The window has 30 bays (29 sleepers) in every size, and needs at least as many modes
+/// as bays, so 32 is the smallest. More modes reach higher frequencies and need a smaller
+/// step: at 64 and 128 the default 1e-4 s is refused with the largest stable `step_s`.
+pub const MODE_COUNTS: [usize; 3] = [32, 64, 128];
 
 /// A running simulation, whatever its size.
 pub trait Plant: Send {
@@ -109,7 +111,6 @@ pub fn build(
         Ok(Box::new(Simulation::<M, 29>::new(p, t)?))
     }
     Some(match modes {
-        16 => boxed::<16>(params, table),
         32 => boxed::<32>(params, table),
         64 => boxed::<64>(params, table),
         128 => boxed::<128>(params, table),

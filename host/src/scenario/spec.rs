@@ -220,7 +220,7 @@ pub const KEYS: [Key; 15] = [
     Key {
         name: "modes",
         kind: Kind::Modes,
-        doc: "Fourier modes per rail field: 16, 32, 64 or 128",
+        doc: "Fourier modes per rail field: 32, 64 or 128 (64 and 128 need a smaller step_s)",
     },
     Key {
         name: "load",
