@@ -60,6 +60,7 @@ pub struct Scenario {
     pub wheel_profile: String,
     /// Rail profile (= `spec.rail_profile`).
     pub rail_profile: String,
+    /// The 1-based line of each top-level key in the source (none for built-ins).
     lines: Vec<(String, usize)>,
 }
 
@@ -128,7 +129,9 @@ impl Scenario {
                 .key(k)
                 .and_then(toml_edit::Key::span)
                 .map(|s| error::line_of(text, s.start));
-            lines.push((k.to_string(), line.unwrap_or(0)));
+            if let Some(l) = line {
+                lines.push((k.to_string(), l));
+            }
             match k {
                 "name" | "description" => {
                     let s = item
