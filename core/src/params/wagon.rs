@@ -549,14 +549,23 @@ mod tests {
     fn masses_match_the_elements_static_basis() {
         assert_eq!(WagonParams::loaded().static_basis(), StaticBasis::LOADED);
         assert_eq!(WagonParams::tare().static_basis(), StaticBasis::TARE);
-        // The element sets are the elements' own loaded and tare defaults.
+        // The element sets are the elements' own loaded and tare defaults, with the
+        // calibrated friction coefficients.
         let (l, t) = (WagonParams::loaded(), WagonParams::tare());
         assert_eq!(l.spring_nest, spring_nest::Params::loaded());
         assert_eq!(t.spring_nest, spring_nest::Params::tare());
-        assert_eq!(l.wedge, wedge::Params::loaded());
-        assert_eq!(t.wedge, wedge::Params::tare());
-        assert_eq!(l.centre_bowl, centre_bowl::Params::loaded());
-        assert_eq!(t.centre_bowl, centre_bowl::Params::tare());
+        let wedge = |p: wedge::Params| wedge::Params {
+            mu: CALIBRATED_WEDGE_MU,
+            ..p
+        };
+        let bowl = |p: centre_bowl::Params| centre_bowl::Params {
+            mu: CALIBRATED_CENTRE_BOWL_MU,
+            ..p
+        };
+        assert_eq!(l.wedge, wedge(wedge::Params::loaded()));
+        assert_eq!(t.wedge, wedge(wedge::Params::tare()));
+        assert_eq!(l.centre_bowl, bowl(centre_bowl::Params::loaded()));
+        assert_eq!(t.centre_bowl, bowl(centre_bowl::Params::tare()));
         assert_eq!(t.side_bearing, side_bearing::Params::tare());
         assert_eq!(l.primary, primary::Params::default());
         for p in [WagonParams::loaded(), WagonParams::tare()] {

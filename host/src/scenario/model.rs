@@ -187,10 +187,10 @@ mod tests {
     #[test]
     fn a_leaf_override_changes_exactly_that_parameter() {
         let base = SimParams::paper_240m();
-        let p = apply(&base, &[o("wagon.wedge.mu", 0.4.into())]).unwrap();
-        assert_eq!(p.wagon.wedge.mu, 0.4);
+        let p = apply(&base, &[o("wagon.wedge.mu", 0.35.into())]).unwrap();
+        assert_eq!(p.wagon.wedge.mu, 0.35);
         let mut expect = base;
-        expect.wagon.wedge.mu = 0.4;
+        expect.wagon.wedge.mu = 0.35;
         assert_eq!(p, expect);
         let d = diff(&base, &p);
         assert_eq!(d.len(), 1);
