@@ -67,3 +67,15 @@ pub fn railslip_rejects(args: &[&str]) -> String {
     );
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
+
+/// The contact-geometry table of the shipped `wheel` profile (`new` or `worn`) on the
+/// default rail, as `railslip run` builds it.
+pub fn contact_table(wheel: &str) -> railslip_core::contact::table::ContactTable {
+    use railslip::contact_table::{Profile, TableOptions, build};
+    let w = Profile::wheel(wheel).expect("wheel profile");
+    let r = Profile::rail("default").expect("rail profile");
+    build(&w, &r, &TableOptions::default())
+        .expect("table")
+        .to_core()
+        .expect("core table")
+}

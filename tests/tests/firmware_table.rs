@@ -7,7 +7,6 @@
 
 use std::path::PathBuf;
 
-use railslip::contact_table::{Profile, TableOptions, build};
 use railslip_core::contact::table::ContactTable;
 
 fn path() -> PathBuf {
@@ -15,12 +14,7 @@ fn path() -> PathBuf {
 }
 
 fn host_table() -> ContactTable {
-    let w = Profile::wheel("new").expect("wheel profile");
-    let r = Profile::rail("default").expect("rail profile");
-    build(&w, &r, &TableOptions::default())
-        .expect("table")
-        .to_core()
-        .expect("core table")
+    railslip_tests::contact_table("new")
 }
 
 fn encode(table: &ContactTable) -> Vec<u8> {

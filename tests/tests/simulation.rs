@@ -2,19 +2,13 @@
 //! track, the paper's 240 m curve run end to end, determinism, and configuration errors.
 
 use railslip::analysis::{DOMINANCE_THRESHOLD, dominant_frequency_hz};
-use railslip::contact_table::{Profile, TableOptions, build};
 use railslip_core::contact::stick_slip::Adhesion;
 use railslip_core::contact::table::ContactTable;
 use railslip_core::sim::{ConfigError, PaperSim, SimParams};
 use railslip_core::wagon::dof::{self, WheelsetId};
 
 fn table(wheel: &str) -> ContactTable {
-    let w = Profile::wheel(wheel).expect("wheel profile");
-    let r = Profile::rail("default").expect("rail profile");
-    build(&w, &r, &TableOptions::default())
-        .expect("table")
-        .to_core()
-        .expect("core table")
+    railslip_tests::contact_table(wheel)
 }
 
 /// The static wheel loads of the coupled model (full contact model, deflected rails) sum

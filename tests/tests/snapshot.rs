@@ -3,19 +3,13 @@
 //! was; the state hash covers every variable a snapshot stores, with NaN payloads
 //! canonicalised.
 
-use railslip::contact_table::{Profile, TableOptions, build};
 use railslip_core::contact::table::ContactTable;
 use railslip_core::sim::snapshot::{CRC_OFFSET, HEADER_LEN, Header, checksum};
 use railslip_core::sim::{PaperSim, SimParams, SnapshotError, StepError};
 use railslip_core::wagon::dof::{self, WheelsetId};
 
 fn table() -> ContactTable {
-    let w = Profile::wheel("new").expect("wheel profile");
-    let r = Profile::rail("default").expect("rail profile");
-    build(&w, &r, &TableOptions::default())
-        .expect("table")
-        .to_core()
-        .expect("core table")
+    railslip_tests::contact_table("new")
 }
 
 fn sim(p: SimParams, t: &ContactTable) -> Box<PaperSim> {

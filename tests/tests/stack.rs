@@ -10,7 +10,6 @@
 //! needs less. Construction (`new()`, the static equilibrium) is not bounded here: it runs
 //! once, before the real-time loop, on the caller's ordinary stack.
 
-use railslip::contact_table::{Profile, TableOptions, build};
 use railslip_core::contact::table::ContactTable;
 use railslip_core::sim::{SimParams, Simulation};
 
@@ -21,12 +20,7 @@ const STEP_STACK_BYTES: usize = 64 * 1024;
 const CONSTRUCTION_STACK_BYTES: usize = 32 * 1024 * 1024;
 
 fn table() -> ContactTable {
-    let w = Profile::wheel("new").expect("wheel profile");
-    let r = Profile::rail("default").expect("rail profile");
-    build(&w, &r, &TableOptions::default())
-        .expect("table")
-        .to_core()
-        .expect("core table")
+    railslip_tests::contact_table("new")
 }
 
 /// The paper case at M modes, with h = 1e-4 s·√(32/M): `new()` checks the explicit
