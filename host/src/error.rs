@@ -49,6 +49,14 @@ pub enum HostError {
 }
 
 impl HostError {
+    /// [`HostError::Write`] for `path`.
+    pub fn write(path: &std::path::Path, source: std::io::Error) -> Self {
+        Self::Write {
+            path: path.display().to_string(),
+            source,
+        }
+    }
+
     /// The process exit code for this error: 2 for bad input, 1 for failures to write.
     pub fn exit_code(&self) -> u8 {
         match self {

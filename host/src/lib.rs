@@ -10,11 +10,13 @@
 //! - [`error`]: the host error type, which carries file, line and key.
 
 pub mod analysis;
+pub mod atomic_write;
 pub mod budget;
 pub mod cli;
 pub mod contact_table;
 pub mod error;
 pub mod hil;
+pub mod parallel;
 pub mod plant;
 pub mod plots;
 pub mod report;

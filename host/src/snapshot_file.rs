@@ -23,6 +23,7 @@ use railslip_core::sim::SnapshotError;
 use railslip_core::sim::snapshot::Crc32;
 
 use crate::HostError;
+use crate::atomic_write::write_atomically;
 use crate::plant::Plant;
 use crate::scenario::Scenario;
 
@@ -98,11 +99,8 @@ pub enum SnapshotFileError {
 ///
 /// [`HostError::Write`] when the file cannot be written.
 pub fn save(path: &Path, scenario_toml: &str, plant: &dyn Plant) -> Result<(), HostError> {
-    let bytes = encode(scenario_toml, plant).map_err(|e| write_error(path, e))?;
-    let tmp = path.with_extension("part");
-    std::fs::write(&tmp, &bytes)
-        .and_then(|()| std::fs::rename(&tmp, path))
-        .map_err(|e| write_error(path, e))
+    let bytes = encode(scenario_toml, plant).map_err(|e| HostError::write(path, e))?;
+    write_atomically(path, &bytes)
 }
 
 /// Reads `path`: the embedded scenario TOML and the core snapshot bytes.
@@ -223,13 +221,6 @@ fn crc32(bytes: &[u8]) -> u32 {
     let mut c = Crc32::new();
     c.update(bytes);
     c.finish()
-}
-
-fn write_error(path: &Path, source: std::io::Error) -> HostError {
-    HostError::Write {
-        path: path.display().to_string(),
-        source,
-    }
 }
 
 #[cfg(test)]

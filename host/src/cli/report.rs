@@ -69,10 +69,7 @@ pub fn run(args: &ReportArgs, json: bool) -> Result<(), HostError> {
     let wall_s = t.elapsed().as_secs_f64();
     let findings = report::evaluate(&Results(&summaries));
     let md = report::markdown(&summaries, &findings);
-    std::fs::write(&args.out, md).map_err(|source| HostError::Write {
-        path: args.out.display().to_string(),
-        source,
-    })?;
+    std::fs::write(&args.out, md).map_err(|source| HostError::write(&args.out, source))?;
     emit(
         &ReportSummary {
             out: args.out.clone(),

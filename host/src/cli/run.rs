@@ -160,17 +160,15 @@ pub fn write_outputs(
     figures: bool,
 ) -> Result<(), HostError> {
     let summary_path = dir.join("summary.json");
-    let json = serde_json::to_string_pretty(&result.summary).map_err(|e| HostError::Write {
-        path: summary_path.display().to_string(),
-        source: std::io::Error::other(e),
-    })?;
+    let json = serde_json::to_string_pretty(&result.summary)
+        .map_err(|e| HostError::write(&summary_path, std::io::Error::other(e)))?;
     write_file(&summary_path, json.as_bytes())?;
     let csv_path = dir.join("timeseries.csv");
     let mut csv = Vec::new();
     result
         .record
         .write_csv(&mut csv)
-        .map_err(|source| write_error(&csv_path, source))?;
+        .map_err(|source| HostError::write(&csv_path, source))?;
     write_file(&csv_path, &csv)?;
     if figures {
         let r = &result.record;
@@ -200,14 +198,7 @@ pub fn write_outputs(
 }
 
 fn write_file(path: &Path, bytes: &[u8]) -> Result<(), HostError> {
-    std::fs::write(path, bytes).map_err(|source| write_error(path, source))
-}
-
-fn write_error(path: &Path, source: std::io::Error) -> HostError {
-    HostError::Write {
-        path: path.display().to_string(),
-        source,
-    }
+    std::fs::write(path, bytes).map_err(|source| HostError::write(path, source))
 }
 
 fn progress_bar(quiet: bool, name: &str) -> Option<indicatif::ProgressBar> {
@@ -248,14 +239,14 @@ impl Staging {
             .file_name()
             .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
         if target.exists() && !target.is_dir() {
-            return Err(write_error(
+            return Err(HostError::write(
                 target,
                 std::io::Error::other("exists and is not a directory"),
             ));
         }
-        std::fs::create_dir_all(&parent).map_err(|e| write_error(target, e))?;
+        std::fs::create_dir_all(&parent).map_err(|e| HostError::write(target, e))?;
         let tmp = parent.join(format!(".{name}.partial-{}", std::process::id()));
-        std::fs::create_dir(&tmp).map_err(|e| write_error(target, e))?;
+        std::fs::create_dir(&tmp).map_err(|e| HostError::write(target, e))?;
         Ok(Self {
             tmp,
             target: target.to_path_buf(),
@@ -283,15 +274,15 @@ impl Staging {
     fn move_into_place(&self) -> Result<(), HostError> {
         if !self.target.exists() {
             return std::fs::rename(&self.tmp, &self.target)
-                .map_err(|e| write_error(&self.target, e));
+                .map_err(|e| HostError::write(&self.target, e));
         }
-        let entries = std::fs::read_dir(&self.tmp).map_err(|e| write_error(&self.tmp, e))?;
+        let entries = std::fs::read_dir(&self.tmp).map_err(|e| HostError::write(&self.tmp, e))?;
         for entry in entries {
-            let entry = entry.map_err(|e| write_error(&self.tmp, e))?;
+            let entry = entry.map_err(|e| HostError::write(&self.tmp, e))?;
             let to = self.target.join(entry.file_name());
-            std::fs::rename(entry.path(), &to).map_err(|e| write_error(&to, e))?;
+            std::fs::rename(entry.path(), &to).map_err(|e| HostError::write(&to, e))?;
         }
-        std::fs::remove_dir(&self.tmp).map_err(|e| write_error(&self.tmp, e))
+        std::fs::remove_dir(&self.tmp).map_err(|e| HostError::write(&self.tmp, e))
     }
 
     /// Removes the staging directory and everything in it.

@@ -1,9 +1,6 @@
 //! The runs behind the report: every built-in paper scenario, plus `paper-240m` at 45 and
 //! 55 km/h for the frequency-or-wavelength question, in parallel on all cores.
 
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
-
 use crate::HostError;
 use crate::run::{RunOptions, Summary, simulate};
 use crate::scenario::{Scenario, builtin};
@@ -36,27 +33,7 @@ pub fn scenarios() -> Result<Vec<Scenario>, HostError> {
 ///
 /// The first scenario that fails to build or faults.
 pub fn run_all(scenarios: &[Scenario], jobs: usize) -> Result<Vec<Summary>, HostError> {
-    let next = AtomicUsize::new(0);
-    let slots: Mutex<Vec<Option<Result<Summary, HostError>>>> =
-        Mutex::new((0..scenarios.len()).map(|_| None).collect());
-    std::thread::scope(|scope| {
-        for _ in 0..jobs.clamp(1, scenarios.len().max(1)) {
-            scope.spawn(|| {
-                loop {
-                    let k = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(s) = scenarios.get(k) else { break };
-                    let r = simulate(s, RunOptions::default(), &mut |_| {}).map(|r| r.summary);
-                    if let Ok(mut v) = slots.lock() {
-                        v[k] = Some(r);
-                    }
-                }
-            });
-        }
-    });
-    slots
-        .into_inner()
-        .unwrap_or_else(|p| p.into_inner())
-        .into_iter()
-        .map(|r| r.unwrap_or_else(|| Err(HostError::Usage("a report case did not run".into()))))
-        .collect()
+    crate::parallel::try_map(scenarios, jobs, |s| {
+        simulate(s, RunOptions::default(), &mut |_| {}).map(|r| r.summary)
+    })
 }

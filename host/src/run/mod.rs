@@ -14,7 +14,7 @@ use std::time::Instant;
 use railslip_core::sim::WHEELS;
 
 pub use self::record::Record;
-use self::stations::{CurveStations, end_station_m, rail_of, wheelset_offsets_m};
+use self::stations::{CurveStations, end_station_m, left_is_high, rail_of, wheelset_offsets_m};
 pub use self::summary::Summary;
 use self::wheel_stats::WheelStats;
 use crate::HostError;
@@ -118,10 +118,10 @@ pub fn simulate(
     let sim_s = total_steps as f64 * h;
     let mut wheels = Vec::with_capacity(WHEELS);
     let mut arc_series = Vec::with_capacity(WHEELS);
+    // High rail first: the left wheel (even index) is high on a right-hand curve.
+    let high_first = usize::from(!left_is_high(&p));
     for ws in 0..4 {
-        let mut pair: Vec<usize> = vec![2 * ws, 2 * ws + 1];
-        pair.sort_by_key(|&i| rail_of(&p, i) != "high");
-        for i in pair {
+        for i in [2 * ws + high_first, 2 * ws + 1 - high_first] {
             let row = stats[i].summary((ws + 1) as u8, rail_of(&p, i), analysis_hz, out.speed_mps);
             wheels.push(row);
         }

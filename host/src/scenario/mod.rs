@@ -54,12 +54,6 @@ pub struct Scenario {
     pub overrides: Vec<Override>,
     /// The simulation parameters: `spec` with the overrides applied.
     pub params: SimParams,
-    /// Fourier modes per rail field (= `spec.modes`).
-    pub modes: usize,
-    /// Wheel profile (= `spec.wheel_profile`).
-    pub wheel_profile: String,
-    /// Rail profile (= `spec.rail_profile`).
-    pub rail_profile: String,
     /// The 1-based line of each top-level key in the source (none for built-ins).
     lines: Vec<(String, usize)>,
 }
@@ -200,9 +194,6 @@ impl Scenario {
             name: name.to_string(),
             description: description.to_string(),
             origin,
-            modes: spec.modes,
-            wheel_profile: spec.wheel_profile.clone(),
-            rail_profile: spec.rail_profile.clone(),
             spec,
             overrides,
             params,
@@ -344,15 +335,15 @@ impl Scenario {
     /// A profile that cannot be read or gives no table, or a [`ConfigError`] from core
     /// (a step above the stability limit names `step_s`).
     pub fn build(&self) -> Result<Box<dyn Plant>, HostError> {
-        let wheel = Profile::wheel(&self.wheel_profile)
+        let wheel = Profile::wheel(&self.spec.wheel_profile)
             .map_err(|e| self.error_at("wheel_profile", e.to_string()))?;
-        let rail = Profile::rail(&self.rail_profile)
+        let rail = Profile::rail(&self.spec.rail_profile)
             .map_err(|e| self.error_at("rail_profile", e.to_string()))?;
         let table = contact_table::build(&wheel, &rail, &TableOptions::default())
             .map_err(|e| self.error_at("wheel_profile", e.to_string()))?
             .to_core()
             .map_err(|e| self.error_at("wheel_profile", format!("{e:?}")))?;
-        let built = plant::build(self.modes, self.params, &table)
+        let built = plant::build(self.spec.modes, self.params, &table)
             .ok_or_else(|| self.error_at("modes", "not a built size"))?;
         built.map_err(|e| self.config_error(&e).into())
     }

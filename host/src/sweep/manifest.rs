@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::plan::Param;
 use crate::HostError;
+use crate::atomic_write::write_atomically;
 
 /// One case's record in the manifest.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -55,10 +56,7 @@ impl Manifest {
                 HostError::Usage(format!("{}: not a sweep manifest: {e}", path.display()))
             }),
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
-            Err(source) => Err(HostError::Write {
-                path: path.display().to_string(),
-                source,
-            }),
+            Err(source) => Err(HostError::write(path, source)),
         }
     }
 
@@ -69,14 +67,8 @@ impl Manifest {
     /// [`HostError::Write`].
     pub fn write(&mut self, path: &Path) -> Result<(), HostError> {
         self.cases.sort_by_key(|c| c.case);
-        let err = |source| HostError::Write {
-            path: path.display().to_string(),
-            source,
-        };
-        let text = serde_json::to_string_pretty(self).map_err(|e| err(std::io::Error::other(e)))?;
-        let tmp = path.with_extension("json.part");
-        std::fs::write(&tmp, text)
-            .and_then(|()| std::fs::rename(&tmp, path))
-            .map_err(err)
+        let text = serde_json::to_string_pretty(self)
+            .map_err(|e| HostError::write(path, std::io::Error::other(e)))?;
+        write_atomically(path, text.as_bytes())
     }
 }

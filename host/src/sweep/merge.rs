@@ -70,10 +70,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeReport, HostError> {
     }
     let mut manifest =
         first.ok_or_else(|| HostError::Usage("sweep merge: no directories given".into()))?;
-    std::fs::create_dir_all(out).map_err(|source| HostError::Write {
-        path: out.display().to_string(),
-        source,
-    })?;
+    std::fs::create_dir_all(out).map_err(|source| HostError::write(out, source))?;
     let csv = out.join("cases.csv");
     table::write(&csv, &header, &mut rows)?;
     manifest.shard = None;

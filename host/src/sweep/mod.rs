@@ -12,7 +12,6 @@ pub mod table;
 
 use std::path::Path;
 use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 pub use self::manifest::{CaseEntry, Manifest};
 pub use self::plan::{Case, Param};
@@ -64,10 +63,7 @@ pub fn run(
     let total_cases = all.len();
     let (index, count) = options.shard;
     let mine = plan::shard(all, index, count);
-    std::fs::create_dir_all(out).map_err(|source| HostError::Write {
-        path: out.display().to_string(),
-        source,
-    })?;
+    std::fs::create_dir_all(out).map_err(|source| HostError::write(out, source))?;
     let csv = out.join("cases.csv");
     let header = table::header(params);
     let done = table::read(&csv, Some(&header))?.map_or_else(Vec::new, |(_, rows)| rows);
@@ -93,7 +89,9 @@ pub fn run(
         .collect();
     let skipped = mine.len() - todo.len();
     let state = Mutex::new((done, std::mem::take(&mut manifest.cases)));
-    let result = run_cases(&todo, options.jobs, &csv, &header, &state);
+    let result = crate::parallel::try_map(&todo, options.jobs, |case| {
+        run_case(case, &csv, &header, &state)
+    });
     let (mut rows, cases) = state.into_inner().unwrap_or_else(|p| p.into_inner());
     manifest.cases = cases;
     recover_entries(&mut manifest, &rows, params.len());
@@ -143,41 +141,6 @@ fn recover_entries(manifest: &mut Manifest, rows: &[(usize, String)], n_params: 
 }
 
 type Shared = Mutex<(Vec<(usize, String)>, Vec<CaseEntry>)>;
-
-fn run_cases(
-    todo: &[&Case],
-    jobs: usize,
-    csv: &Path,
-    header: &str,
-    state: &Shared,
-) -> Result<Vec<Summary>, HostError> {
-    let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Result<Summary, HostError>>> = Mutex::new(Vec::new());
-    std::thread::scope(|scope| {
-        for _ in 0..jobs.max(1).min(todo.len().max(1)) {
-            scope.spawn(|| {
-                loop {
-                    let k = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(case) = todo.get(k) else { break };
-                    let r = run_case(case, csv, header, state);
-                    let failed = r.is_err();
-                    if let Ok(mut v) = results.lock() {
-                        v.push(r);
-                    }
-                    if failed {
-                        // NOTE: stop handing out cases; the others finish theirs.
-                        next.store(todo.len(), Ordering::Relaxed);
-                    }
-                }
-            });
-        }
-    });
-    results
-        .into_inner()
-        .unwrap_or_else(|p| p.into_inner())
-        .into_iter()
-        .collect()
-}
 
 fn run_case(case: &Case, csv: &Path, header: &str, state: &Shared) -> Result<Summary, HostError> {
     let result = simulate(&case.scenario, RunOptions::default(), &mut |_| {})?;

@@ -126,7 +126,7 @@ mod tests {
         )
         .unwrap();
         assert_eq!(c[0].scenario.params.curve.radius_m, 420.0);
-        assert_eq!(c[1].scenario.wheel_profile, "worn");
+        assert_eq!(c[1].scenario.spec.wheel_profile, "worn");
     }
 
     #[test]

@@ -6,6 +6,7 @@ use std::path::Path;
 
 use super::plan::Param;
 use crate::HostError;
+use crate::atomic_write::write_atomically;
 use crate::run::Summary;
 
 /// Per-wheel columns, after the wheel's `ws{n}_{high|low}_` prefix.
@@ -69,12 +70,7 @@ pub fn read(path: &Path, expected_header: Option<&str>) -> Result<Option<Table>,
     let text = match std::fs::read_to_string(path) {
         Ok(t) => t,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
-        Err(source) => {
-            return Err(HostError::Write {
-                path: path.display().to_string(),
-                source,
-            });
-        }
+        Err(source) => return Err(HostError::write(path, source)),
     };
     let mut lines = text.lines();
     let head = lines.next().unwrap_or("").to_string();
@@ -116,11 +112,5 @@ pub fn write(path: &Path, header: &str, rows: &mut [(usize, String)]) -> Result<
         text.push_str(line);
         text.push('\n');
     }
-    let tmp = path.with_extension("csv.part");
-    std::fs::write(&tmp, text)
-        .and_then(|()| std::fs::rename(&tmp, path))
-        .map_err(|source| HostError::Write {
-            path: path.display().to_string(),
-            source,
-        })
+    write_atomically(path, text.as_bytes())
 }

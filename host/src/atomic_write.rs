@@ -1,0 +1,39 @@
+//! Writing a file whole or not at all: through a temporary beside it and a rename, so an
+//! interrupted write (a killed sweep shard, a full disk) never leaves half a file under the
+//! name that readers and resumptions look for.
+
+use std::path::Path;
+
+use crate::HostError;
+
+/// Writes `bytes` to `path` via `path` + `.part` and a rename.
+///
+/// # Errors
+///
+/// [`HostError::Write`] naming `path`.
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), HostError> {
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".part");
+    std::fs::write(&tmp, bytes)
+        .and_then(|()| std::fs::rename(&tmp, path))
+        .map_err(|e| HostError::write(path, e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn replaces_the_file_and_leaves_no_temporary() {
+        let dir = std::env::temp_dir().join(format!("railslip-atomic-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let f = dir.join("cases.csv");
+        write_atomically(&f, b"old").unwrap();
+        write_atomically(&f, b"new").unwrap();
+        assert_eq!(std::fs::read(&f).unwrap(), b"new");
+        assert!(!dir.join("cases.csv.part").exists());
+        let e = write_atomically(&dir.join("missing/x.csv"), b"x").unwrap_err();
+        assert!(e.to_string().contains("missing/x.csv"), "{e}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
