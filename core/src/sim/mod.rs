@@ -48,6 +48,7 @@
 
 mod command;
 mod contact_laws;
+mod energy;
 mod equilibrium;
 mod error;
 mod hash;
@@ -61,6 +62,7 @@ mod wheel_contact;
 
 pub use self::command::{COMMAND_SPEED_RANGE_MPS, Command, CommandKind};
 pub use self::contact_laws::{ContactLaws, MIN_LATERAL_RELATIVE_PER_M, PointLaw};
+pub use self::energy::Energy;
 pub use self::error::{ConfigError, Divergence, StepError};
 pub use self::hash::StateHasher;
 pub use self::output::{StepOutput, WHEELS, WheelOutput};

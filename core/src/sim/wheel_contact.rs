@@ -160,6 +160,9 @@ pub struct WheelForces {
     pub rail_load: RailLoad,
     /// Largest normal penetration of its points, m (for the divergence guard).
     pub penetration_m: f64,
+    /// Elastic energy of its Hertz contacts, `Σ (2/5)·N_p·δn,p` (J): the potential of
+    /// `N = (δn/G)^{3/2}` (for the energy balance, `sim::energy`).
+    pub hertz_energy_j: f64,
     /// The output quantities (creep force factor and saturation value filled by the caller).
     pub output: WheelOutput,
 }
@@ -258,6 +261,8 @@ pub fn evaluate(
             &mut lateral_prev_n[slot],
         );
         out.penetration_m = out.penetration_m.max(r.penetration_m);
+        // SOURCE: ∫₀^δ (δ'/G)^{3/2} dδ' = (2/5)·N·δ. Zero for an open point (N = 0).
+        out.hertz_energy_j += 0.4 * r.normal_n * r.penetration_m;
         accumulate(&mut out, &r, sigma, head_offset_m);
         if slot == FLANGE {
             out.output.flange_normal_n = r.normal_n;

@@ -281,5 +281,9 @@ pub fn add_wheel_force(i: WheelId, lever_m: [f64; 3], force_n: [f64; 3], out: &m
     }
 }
 
+mod energy;
+
+pub use self::energy::element_energy_j;
+
 #[cfg(test)]
 mod tests;

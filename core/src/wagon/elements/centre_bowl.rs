@@ -62,6 +62,7 @@ use super::motion::{Displacement, Load, Velocity};
 use super::side_bearing;
 use super::spring_slider::{self, PlanarState};
 use super::static_load::StaticBasis;
+use super::stored_energy::{linear_j, pre_sliding_j, preloaded_compression_j};
 use crate::{ParamError, ValidRange};
 
 /// Unit directions of the four contact points in the bowl plane, `[x, y]`: front, left,
@@ -260,6 +261,28 @@ impl Params {
         out.load
             .add_force_at([0.0; 3], [out.rim_stop_n[0], out.rim_stop_n[1], 0.0]);
         (out, next)
+    }
+
+    /// The elastic energy at the car body's displacement `d` relative to the bolster with
+    /// the point sliders `state` (J): per rim point, its vertical spring
+    /// `−P·u_z + ½k_v·u_z²` (constant past lift-off) and its pre-sliding spring
+    /// `½k_t·|u_xy − s|²` for the friction force the law returns there (none once lifted);
+    /// and the rim stop's `½k_stop·(|t_xy| − g)²` beyond the clearance. [`Self::load`]'s
+    /// forces do exactly this energy's work plus the friction's and the dampers'
+    /// dissipation.
+    pub fn stored_energy_j(&self, state: &State, d: &Displacement) -> f64 {
+        let (out, _) = self.load(state, d, &Velocity::ZERO);
+        let mut energy = 0.0;
+        for (p, friction) in self.points_m().into_iter().zip(out.friction_n) {
+            let u = d.point_m(p);
+            energy += preloaded_compression_j(self.preload_n, self.vertical_n_per_m, u[2]);
+            energy += pre_sliding_j(self.tangential_n_per_m, friction);
+        }
+        let r = libm::sqrt(d.x_m * d.x_m + d.y_m * d.y_m);
+        if r > self.rim_clearance_m {
+            energy += linear_j(self.rim_stop_n_per_m, r - self.rim_clearance_m);
+        }
+        energy
     }
 
     /// The rim-stop force on the car body (N, `[x, y]`) for its horizontal translation

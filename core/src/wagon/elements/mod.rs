@@ -11,7 +11,8 @@
 //!
 //! [`motion`] holds the small-rotation relative kinematics and the load type shared by the
 //! rigid elements; [`static_load`] holds the static loads that the load-dependent defaults
-//! (preloads) are balanced for, loaded and tare.
+//! (preloads) are balanced for, loaded and tare; [`stored_energy`] holds the potentials
+//! behind each element's `stored_energy_j`, the elastic energy of the energy balance.
 //!
 //! # Conventions (all elements)
 //!
@@ -57,4 +58,5 @@ pub mod side_bearing;
 pub mod spring_nest;
 pub mod spring_slider;
 pub mod static_load;
+pub mod stored_energy;
 pub mod wedge;

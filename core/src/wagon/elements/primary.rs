@@ -26,6 +26,7 @@
 //! small rotations; displacements of a few millimetres.
 
 use super::motion::{Displacement, Load, Velocity};
+use super::stored_energy::linear_j;
 use crate::{ParamError, ValidRange};
 
 /// Stiffness-proportional damping factor β (s) of the default adapter, `c = β·k`.
@@ -134,6 +135,16 @@ impl Params {
             pitch_n_m: 0.0,
             yaw_n_m: -(self.yaw_n_m_per_rad * d.yaw_rad + self.yaw_n_m_s_per_rad * v.yaw_rad_s),
         }
+    }
+
+    /// The elastic energy of the five springs at displacement `d` (J), `½Σ k_j·d_j²`: the
+    /// potential of [`Self::load`] without its damping.
+    pub fn stored_energy_j(&self, d: &Displacement) -> f64 {
+        linear_j(self.longitudinal_n_per_m, d.x_m)
+            + linear_j(self.lateral_n_per_m, d.y_m)
+            + linear_j(self.vertical_n_per_m, d.z_m)
+            + linear_j(self.roll_n_m_per_rad, d.roll_rad)
+            + linear_j(self.yaw_n_m_per_rad, d.yaw_rad)
     }
 }
 

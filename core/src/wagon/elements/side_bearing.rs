@@ -38,6 +38,7 @@
 
 use super::motion::{Displacement, Load};
 use super::spring_slider::{self, PlanarState};
+use super::stored_energy::{pre_sliding_j, preloaded_compression_j};
 use crate::{ParamError, ValidRange};
 
 /// Parameters of a bolster's pair of side bearers (both alike).
@@ -163,6 +164,23 @@ impl Params {
         };
         let (f, s) = slider.force_planar(state, [d_m[0], d_m[1]], [0.0; 2], normal);
         ([f[0], f[1], normal], s)
+    }
+
+    /// The pair's elastic energy at the car body's displacement `d` relative to the bolster
+    /// at the bowl centre, with the cap sliders `state` (J): per bearer, its spring
+    /// `−P·d_z + ½k·d_z²` (constant past lift-off) and the cap's pre-sliding spring
+    /// `½k_t·|d_xy − s|²` for the friction force the law returns there (none at the default
+    /// μ = 0). [`Self::pair_load`]'s forces do exactly this energy's work plus the caps'
+    /// friction dissipation.
+    pub fn stored_energy_j(&self, state: &State, d: &Displacement) -> f64 {
+        let mut energy = 0.0;
+        for (p, slider) in self.points_m().into_iter().zip(state.bearers.iter()) {
+            let u = d.point_m(p);
+            let (f, _) = self.bearer_force(slider, u);
+            energy += preloaded_compression_j(self.preload_n, self.vertical_n_per_m, u[2]);
+            energy += pre_sliding_j(self.tangential_n_per_m, [f[0], f[1]]);
+        }
+        energy
     }
 
     /// The pair: the load on the car body at the bowl centre and the new state, for the car

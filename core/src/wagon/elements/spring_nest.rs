@@ -44,6 +44,7 @@
 //! "lateral, per side 2.0e6"); proportional damping §1.1 (Barber model, 0.002–0.004 × k).
 
 use super::static_load::StaticBasis;
+use super::stored_energy::{linear_j, preloaded_compression_j};
 use super::wedge;
 use crate::{ParamError, ValidRange};
 
@@ -165,6 +166,21 @@ impl Params {
             -self.lateral_n_per_m * (d_m[1] + beta * v_mps[1]),
             vertical,
         ]
+    }
+
+    /// The elastic energy at displacement `d_m` (m, `[x, y, z]`, from nominal) (J): the
+    /// vertical spring's `−P·d_z + ½k_z·d_z²` (constant past lift-off) and, while the nest
+    /// is loaded, the coils' shear `½k_x·d_x² + ½k_y·d_y²`. The potential of
+    /// [`Self::force`] without its damping. Lift-off releases the shear energy, which
+    /// [`Self::force`] drops with the shear force.
+    pub fn stored_energy_j(&self, d_m: [f64; 3]) -> f64 {
+        let vertical = preloaded_compression_j(self.preload_n, self.vertical_n_per_m, d_m[2]);
+        if self.preload_n - self.vertical_n_per_m * d_m[2] <= 0.0 {
+            return vertical;
+        }
+        vertical
+            + linear_j(self.longitudinal_n_per_m, d_m[0])
+            + linear_j(self.lateral_n_per_m, d_m[1])
     }
 }
 

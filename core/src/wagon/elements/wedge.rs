@@ -105,6 +105,7 @@
 use super::spring_nest;
 use super::spring_slider::PlanarState;
 use super::static_load::StaticBasis;
+use super::stored_energy::{pre_sliding_j, preloaded_compression_j};
 use crate::{ParamError, ValidRange};
 use core::f64::consts::{FRAC_PI_2, PI};
 
@@ -267,6 +268,19 @@ impl Params {
     /// ```
     pub fn force(&self, state: &State, d_m: [f64; 3]) -> (Output, State) {
         self.force_on(&self.slope(), state, d_m)
+    }
+
+    /// The elastic energy at the bolster's displacement `d_m` (m, wedge frame, from
+    /// nominal) with the column slider `state` (J): the control spring's
+    /// `−P·w + ½k_w·w²` at the wedge height `w` (constant once it has unloaded) and, while
+    /// it is loaded, the column's pre-sliding spring `½k_t·|q − s|²` for the friction force
+    /// the law returns there. [`Self::force`]'s forces do exactly this energy's work plus
+    /// the column friction's dissipation.
+    pub fn stored_energy_j(&self, state: &State, d_m: [f64; 3]) -> f64 {
+        let w = d_m[2] + d_m[0] / libm::tan(self.angle_rad);
+        let spring = preloaded_compression_j(self.spring_preload_n, self.spring_n_per_m, w);
+        let (out, _) = self.force(state, d_m);
+        spring + pre_sliding_j(self.column_stiffness_n_per_m, out.column_friction_n)
     }
 
     /// The slope's constants, for [`Self::force_on`].
