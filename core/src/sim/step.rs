@@ -59,10 +59,12 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
         let predicted = self.predict();
         let frames = wagon_frames(&self.alignment, &self.params.wagon.geometry, s_next, speed);
         let mut forces = [0.0; WAGON_DOF];
-        let contacts = match self.contact_forces(&predicted, &frames, &mut forces) {
-            Ok(c) => c,
-            Err(divergence) => return Err(self.fail(step, divergence)),
-        };
+        let mut contacts = [WheelForces::default(); WHEELS];
+        if let Err(divergence) =
+            self.contact_forces(&predicted, &frames, &mut forces, &mut contacts)
+        {
+            return Err(self.fail(step, divergence));
+        }
         self.element_forces(&predicted, &frames, &mut forces);
         self.solve(&predicted, &forces);
         self.state.distance_m = s_next;
@@ -96,15 +98,17 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
         p
     }
 
-    /// Stage 2: every wheel's contact at the predicted state; adds the wheel forces to
-    /// `forces` and the reactions to the rails.
+    /// Stage 2: every wheel's contact at the predicted state, into `out`; adds the wheel
+    /// forces to `forces` and the reactions to the rails.
+    // NOTE: `out` is the caller's, not a returned array: returning it copied all eight
+    // contacts once more.
     fn contact_forces(
         &mut self,
         p: &Predicted,
         frames: &WagonFrames,
         forces: &mut [f64; WAGON_DOF],
-    ) -> Result<[WheelForces; WHEELS], Divergence> {
-        let mut out = [WheelForces::default(); WHEELS];
+        out: &mut [WheelForces; WHEELS],
+    ) -> Result<(), Divergence> {
         for w in WheelsetId::ALL {
             let track_state = &frames.bodies.wheelsets[w.index()];
             let x_m = track_state.s_m;
@@ -125,7 +129,7 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
                 let i = w.wheel(dside).index();
                 let (mut friction, mut lateral_prev) =
                     (self.state.friction[i], self.state.lateral_prev_n[i]);
-                let f = self.wheel_contact(
+                out[i] = self.wheel_contact(
                     p,
                     w,
                     (side, rail, dside),
@@ -134,12 +138,11 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
                     (&mut friction, &mut lateral_prev),
                 );
                 (self.state.friction[i], self.state.lateral_prev_n[i]) = (friction, lateral_prev);
-                add_wheel_forces(w.wheel(dside), &f, forces);
-                self.track.add_load_at(rail, &shapes, &f.rail_load);
-                out[i] = f;
+                add_wheel_forces(w.wheel(dside), &out[i], forces);
+                self.track.add_load_at(rail, &shapes, &out[i].rail_load);
             }
         }
-        Ok(out)
+        Ok(())
     }
 
     /// One wheel's contact: the rail's motion under it, the table lookup at its shift and
@@ -160,7 +163,7 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
         let i = w.wheel(dside);
         let stat = &self.statics[i.index()];
         let rail_motion =
-            RailMotion::from_track(&self.track.rail_point_at(rail, shapes), flexibility);
+            RailMotion::from_track(self.track.rail_contact_at(rail, shapes), flexibility);
         let motion = wheel_motion(p, w, i, side);
         let shift_m = wheel_contact::shift_m(&motion, &rail_motion, stat);
         let lookup = TableLookup::at(&self.table, &self.laws, side, shift_m);

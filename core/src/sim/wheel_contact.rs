@@ -50,7 +50,7 @@ use super::output::WheelOutput;
 use crate::contact::kalker::{self, CreepForces, Creepage};
 use crate::contact::stick_slip::{FrictionLaw, StickSlipState};
 use crate::contact::table::{ContactGeometry, ContactPoint, ContactTable, Side, WheelsetPose};
-use crate::track::{RailLoad, RailPoint};
+use crate::track::{RailContactPoint, RailLoad};
 
 /// The rail under one wheel, in the wagon's frame (y left, z up).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -77,8 +77,10 @@ pub struct RailMotion {
 
 impl RailMotion {
     /// Converts the track's rail point (y right, z down) to the wagon's frame, with the
-    /// point's flexibility (a sign-free quantity).
-    pub fn from_track(p: &RailPoint, flexibility_per_kg: [f64; 2]) -> Self {
+    /// point's flexibility (a sign-free quantity). Takes a whole
+    /// [`RailPoint`](crate::track::RailPoint) too.
+    pub fn from_track(p: impl Into<RailContactPoint>, flexibility_per_kg: [f64; 2]) -> Self {
+        let p = p.into();
         Self {
             head_lateral_m: -p.head_lateral_m,
             head_lateral_mps: -p.head_lateral_mps,

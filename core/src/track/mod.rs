@@ -12,8 +12,10 @@
 //!   modal mass and stiffness are 2 × 2 blocks per mode (diagonal in the mode index).
 //! - **Supports** ([`support`]): at every sleeper (0.685 m default), one layer — pad,
 //!   sleeper and ballast in series — per rail, vertical on w, lateral on the rail foot
-//!   (v − e_foot·θx) and roll on θx. Forces Φᵀ·k·(Φ·q) + Φᵀ·c·(Φ·q̇), matrix-free, with
-//!   Φ (the sine modes at the sleepers) precomputed: O(n_supports·n_m).
+//!   (v − e_foot·θx) and roll on θx. Forces Φᵀ·k·(Φ·q) + Φᵀ·c·(Φ·q̇), with Φ the sine
+//!   modes at the sleepers. The step applies ΦᵀΦ in closed form ([`aliasing`]: each mode
+//!   folds onto one of the sleeper patterns), O(n_m); the analysis products use Φ itself,
+//!   O(n_supports·n_m).
 //! - **Head offset**: a lateral force on the rail head acts `head_offset_m` above the shear
 //!   centre, so it twists the rail, and the head moves laterally by v + e_head·θx.
 //! - **Moving window** ([`moving_window`], [`projection`]): the window is fixed to the
@@ -41,11 +43,10 @@
 //! |---|---|
 //! | predict, solve, correct | O(n_m) per field (2 × 2 block per mode) |
 //! | each contact: [`ModalTrack::point_shapes`], then [`ModalTrack::rail_point_at`] and [`ModalTrack::add_load_at`] | O(n_m), one `sincos` |
-//! | supports | O(n_supports·n_m) |
+//! | supports | O(n_m) ([`aliasing`]) |
 //! | window jump (rare) | O(n_m²) per field |
 //!
-//! Never O(n_m²) per step. With the window (n_supports) fixed the step is linear in n_m; if
-//! the window grows with n_m (fixed modes per bay) the support term grows as n_m².
+//! Never O(n_m²) per step: the step is linear in n_m, whatever the window's length.
 //!
 //! # Using it
 //!
@@ -63,6 +64,7 @@
 //! ([`ModalTrack::bending_mode`], [`ModalTrack::sleeper_shapes`], …) and checks them against
 //! the matrix-free products ([`ModalTrack::apply_stiffness`], …).
 
+pub mod aliasing;
 mod error;
 mod modal_track;
 pub mod modes;
@@ -83,7 +85,8 @@ pub use self::moving_window::WindowParams;
 pub use self::params::{SLEEPER_SPACING_RANGE_M, TIME_STEP_RANGE_S, TrackParams};
 pub use self::rail::RailSection;
 pub use self::state::{
-    FIELDS, Field, ModalVector, PointLoad, RAILS, Rail, RailLoad, RailPoint, TrackState,
+    FIELDS, Field, ModalVector, PointLoad, RAILS, Rail, RailContactPoint, RailLoad, RailPoint,
+    TrackState,
 };
 pub use self::support::{SupportEquivalent, SupportLayer};
 pub use self::timoshenko::{BendingMode, Plane, TorsionMode};

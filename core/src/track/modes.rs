@@ -160,6 +160,7 @@ pub struct PointShapes<const MODES: usize> {
 impl<const MODES: usize> PointShapes<MODES> {
     /// The shapes at window coordinate `xi_m` of a window `window_m` long (one `sincos`,
     /// O(MODES)).
+    #[inline]
     pub fn at(xi_m: f64, window_m: f64) -> Self {
         let mut p = Self {
             xi_m,
@@ -210,10 +211,11 @@ pub fn series_sums<const MODES: usize, const F: usize>(
 /// The four lane sums (n ≡ 0, 1, 2, 3 mod 4, whole groups of four only) of `F` series at one
 /// point.
 ///
-/// NOTE: kept out of line on purpose. Inlined into a loop over points (the sleepers), the
-/// coefficients are loop-invariant, LLVM hoists them as scalars and every sum goes scalar
-/// (seen on x86_64); out of line the lanes are SIMD, and a call per point costs little.
-#[inline(never)]
+/// NOTE: inlined into a loop over many points with the same coefficients, LLVM hoisted the
+/// coefficients as scalars and every sum went scalar (seen on x86_64, when the sleepers'
+/// support forces were sums over the sleepers). No step-path caller loops so any more;
+/// check the lanes stay SIMD (`mulpd`) before adding one.
+#[inline]
 fn lane_sums<const MODES: usize, const F: usize>(
     coefficients: [&[f64; MODES]; F],
     shapes: &[f64; MODES],
@@ -241,91 +243,6 @@ pub fn scatter<const MODES: usize>(
 ) {
     for (g, p) in generalised.iter_mut().zip(shapes.iter()) {
         *g += amount * p;
-    }
-}
-
-/// [`series_sums`] of `F` sine series at a point and at its mirror image in the window,
-/// ξ → L − ξ, from the shapes at the point alone: `(sum, mirrored sum)` per field.
-///
-/// sin(n(π − θ)) = (−1)ⁿ⁺¹ sin(nθ): the odd-n terms (even indices, lanes 0 and 2) keep
-/// their sign at the mirror image and the even-n terms (lanes 1 and 3) change it. So with
-/// s_odd = s₀ + s₂ and s_even = s₁ + s₃ the sums are s_odd ± s_even; for a `MODES` that is
-/// a multiple of four the first is [`series_sum`] bit for bit. Half the work of two sums.
-#[inline]
-pub fn series_sums_mirrored<const MODES: usize, const F: usize>(
-    coefficients: [&[f64; MODES]; F],
-    shapes: &[f64; MODES],
-) -> [(f64, f64); F] {
-    let lanes = lane_sums(coefficients, shapes);
-    let rest = MODES - MODES % 4;
-    let mut sums = [(0.0, 0.0); F];
-    for ((sum, l), c) in sums.iter_mut().zip(lanes.iter()).zip(coefficients.iter()) {
-        let mut odd = l[0] + l[2];
-        let mut even = l[1] + l[3];
-        // The remainder starts at a multiple of four: its index parity is its own.
-        for (k, (x, y)) in c[rest..].iter().zip(&shapes[rest..]).enumerate() {
-            if k % 2 == 0 {
-                odd += x * y;
-            } else {
-                even += x * y;
-            }
-        }
-        *sum = (odd + even, odd - even);
-    }
-    sums
-}
-
-/// Modes per block of [`subtract_mirrored_points`]: eight modes of three fields are twelve
-/// SSE2 (six AVX) accumulators, which stay in registers while the points stream past.
-const SCATTER_BLOCK: usize = 8;
-
-/// `generalised[f][n] −= Σⱼ (a·φₙ(ξⱼ) + a′·φₙ(L − ξⱼ))` for `F` fields at once: the
-/// generalised forces of forces −a at the points whose sine shapes are the rows of
-/// `shapes`, and −a′ at their mirror images (the sleepers' supports, half of them
-/// mirroring the other half).
-///
-/// By the mirror identity of [`series_sums_mirrored`], a point and its image add
-/// (a + a′)·φₙ for odd n and (a − a′)·φₙ for even n: one pass over a row serves both. So
-/// `weights[j][f]` = [a + a′, a − a′], the odd-n and even-n weights of row j; a point that is
-/// its own image (the window's centre) has [a, a]. Each generalised force gathers its rows
-/// in order first (a fixed order) and is then reduced by that sum; the modes go in blocks
-/// of eight, so the partial sums stay in registers instead of being loaded and stored once
-/// per point. O(F·rows·MODES).
-#[inline]
-pub fn subtract_mirrored_points<const MODES: usize, const F: usize>(
-    generalised: [&mut [f64; MODES]; F],
-    shapes: &[[f64; MODES]],
-    weights: &[[[f64; 2]; F]],
-) {
-    let mut generalised = generalised;
-    let blocks = MODES / SCATTER_BLOCK;
-    for b in 0..blocks {
-        let mut acc = [[0.0; SCATTER_BLOCK]; F];
-        for (row, w) in shapes.iter().zip(weights.iter()) {
-            let (chunks, _) = row.as_chunks::<SCATTER_BLOCK>();
-            let phi = &chunks[b];
-            for (acc_f, w_f) in acc.iter_mut().zip(w.iter()) {
-                // Index k holds mode n = k + 1: even k is odd n.
-                for (k, (x, s)) in acc_f.iter_mut().zip(phi.iter()).enumerate() {
-                    *x += w_f[k % 2] * s;
-                }
-            }
-        }
-        for (g, acc_f) in generalised.iter_mut().zip(acc.iter()) {
-            let (chunks, _) = g.as_chunks_mut::<SCATTER_BLOCK>();
-            for (x, a) in chunks[b].iter_mut().zip(acc_f.iter()) {
-                *x -= a;
-            }
-        }
-    }
-    for n in blocks * SCATTER_BLOCK..MODES {
-        for (f, g) in generalised.iter_mut().enumerate() {
-            let mut sum = 0.0;
-            for (row, w) in shapes.iter().zip(weights.iter()) {
-                sum += w[f][n % 2] * row[n];
-            }
-            g[n] -= sum;
-        }
     }
 }
 
@@ -396,44 +313,5 @@ mod tests {
         let mut g = [0.0; 7];
         scatter(&mut g, &b, 2.0);
         assert_eq!(g[4], 4.0);
-    }
-
-    #[test]
-    fn mirrored_sums_and_scatters_match_the_mirror_image_points() {
-        // 19 modes (two scatter blocks and a remainder of three), a window of 7 bays: the
-        // points ξ = 1, 2, 3 and their images 6, 5, 4.
-        let l = 7.0;
-        let at = |xi: f64| PointShapes::<19>::at(xi, l).sin;
-        let q: [f64; 19] = core::array::from_fn(|n| libm::cos(0.7 * n as f64) / (n + 1) as f64);
-        for xi in [1.0, 2.0, 3.0, 3.5] {
-            let [(sum, mirrored)] = series_sums_mirrored([&q], &at(xi));
-            assert!((sum - series_sum(&q, &at(xi))).abs() < 1e-14);
-            assert!(
-                (mirrored - series_sum(&q, &at(l - xi))).abs() < 1e-14,
-                "{xi}"
-            );
-        }
-        let rows = [at(1.0), at(2.0), at(3.0), at(3.5)];
-        // [a, a′] per row and field; the last row is the centre, its own image: a′ = 0.
-        let amounts: [[[f64; 2]; 2]; 4] = [
-            [[1.0, -2.0], [0.1, 0.2]],
-            [[0.5, 3.0], [-0.3, 0.4]],
-            [[0.25, 0.75], [0.5, -0.6]],
-            [[1.5, 0.0], [0.7, 0.0]],
-        ];
-        let mut expected = [[1.0; 19]; 2];
-        for (xi, row) in [1.0, 2.0, 3.0, 3.5].iter().zip(amounts.iter()) {
-            for (g, [a, mirror]) in expected.iter_mut().zip(row.iter()) {
-                scatter(g, &at(*xi), -a);
-                scatter(g, &at(l - xi), -mirror);
-            }
-        }
-        let weights = amounts.map(|row| row.map(|[a, m]| [a + m, a - m]));
-        let mut got = [[1.0; 19]; 2];
-        let [g0, g1] = &mut got;
-        subtract_mirrored_points([g0, g1], &rows, &weights);
-        for (e, g) in expected.iter().flatten().zip(got.iter().flatten()) {
-            assert!((e - g).abs() < 1e-13, "{e} vs {g}");
-        }
     }
 }

@@ -19,8 +19,9 @@
 //! Sun & Dhanasekar's formulation; **this is an assumption**): the beam, whose matrices are
 //! block-diagonal, is treated implicitly; everything that couples modes — the supports and
 //! the wheel–rail forces — is moved to the right-hand side and evaluated at the predicted
-//! state. So a step never solves a dense system and costs O(n_m) per field plus
-//! O(n_supports·n_m) for the supports and O(n_contacts·n_m) for the contacts.
+//! state. So a step never solves a dense system and costs O(n_m) per field, O(n_m) for the
+//! supports (ΦᵀΦ in closed form, [`super::aliasing`]) and O(n_contacts·n_m) for the
+//! contacts.
 //!
 //! # Stability (exact, checked at construction)
 //!

@@ -229,6 +229,44 @@ pub struct RailPoint {
     pub head_lateral_mps: f64,
 }
 
+/// The part of a [`RailPoint`] that a wheel–rail contact reads (track frame): the head's
+/// lateral and the shear centre's vertical motion, torsion, and the yaw rate. The
+/// bending rotations θy, θz and θ̇y are left out, so [`ModalTrack::rail_contact_at`]
+/// evaluates seven series instead of ten.
+///
+/// [`ModalTrack::rail_contact_at`]: super::ModalTrack::rail_contact_at
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RailContactPoint {
+    /// v + e_head·θx, m.
+    pub head_lateral_m: f64,
+    /// v̇ + e_head·θ̇x, m/s.
+    pub head_lateral_mps: f64,
+    /// w, m (+z, down).
+    pub vertical_m: f64,
+    /// ẇ, m/s.
+    pub vertical_mps: f64,
+    /// θx, rad.
+    pub torsion_rad: f64,
+    /// θ̇x, rad/s.
+    pub torsion_rad_s: f64,
+    /// θ̇z, rad/s.
+    pub yaw_rad_s: f64,
+}
+
+impl From<&RailPoint> for RailContactPoint {
+    fn from(p: &RailPoint) -> Self {
+        Self {
+            head_lateral_m: p.head_lateral_m,
+            head_lateral_mps: p.head_lateral_mps,
+            vertical_m: p.vertical_m,
+            vertical_mps: p.vertical_mps,
+            torsion_rad: p.torsion_rad,
+            torsion_rad_s: p.torsion_rad_s,
+            yaw_rad_s: p.yaw_rad_s,
+        }
+    }
+}
+
 /// A force and moments applied to a rail at one point, by the wheel on the rail, in the
 /// track frame. The lateral force acts at the rail head, `head_offset_m` above the shear
 /// centre, so it also twists the rail by `lateral_n`·e_head; `torsion_n_m` is any further

@@ -10,11 +10,11 @@ mod matrices;
 mod step;
 
 use super::error::TrackError;
-use super::modes::{Harmonics, PointShapes, scatter, series_sums};
+use super::modes::{Harmonics, PointShapes, scatter, series_sum, series_sums};
 use super::newmark::{self, BETA, GAMMA};
 use super::params::TrackParams;
 use super::projection::Projection;
-use super::state::{Field, ModalVector, Rail, RailLoad, RailPoint, TrackState};
+use super::state::{Field, ModalVector, Rail, RailContactPoint, RailLoad, RailPoint, TrackState};
 use super::support::SupportEquivalent;
 use super::timoshenko::{BendingMode, Plane, TorsionMode};
 
@@ -398,6 +398,8 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
     /// # Errors
     ///
     /// [`TrackError::OutsideWindow`].
+    // NOTE: inlined so the caller's `?` does not copy the shapes out of a `Result`.
+    #[inline]
     pub fn point_shapes(&self, x_m: f64) -> Result<PointShapes<MODES>, TrackError> {
         let xi = self.window_coordinate_m(x_m)?;
         Ok(PointShapes::at(xi, self.window_m))
@@ -462,6 +464,27 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
             yaw_rad_s: yaw_r,
             torsion_rad_s: tors_r,
             head_lateral_mps: lat_r + e * tors_r,
+        }
+    }
+
+    /// The fields of [`Self::rail_point_at`] that a wheel contact reads, bit for bit the
+    /// same values, from seven series sums instead of ten (the step's contacts use it).
+    pub fn rail_contact_at(&self, rail: Rail, shapes: &PointShapes<MODES>) -> RailContactPoint {
+        let q = &self.state.displacement.values[rail.index()];
+        let v = &self.state.velocity.values[rail.index()];
+        let [lat, vert, tors, lat_r, vert_r, tors_r] = series_sums(
+            [&q[LAT], &q[VERT], &q[TORS], &v[LAT], &v[VERT], &v[TORS]],
+            &shapes.sin,
+        );
+        let e = self.params.rail.head_offset_m;
+        RailContactPoint {
+            head_lateral_m: lat + e * tors,
+            head_lateral_mps: lat_r + e * tors_r,
+            vertical_m: vert,
+            vertical_mps: vert_r,
+            torsion_rad: tors,
+            torsion_rad_s: tors_r,
+            yaw_rad_s: series_sum(&v[YAW], &shapes.cos),
         }
     }
 

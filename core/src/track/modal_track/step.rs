@@ -3,11 +3,11 @@
 //! window jump.
 
 use super::{BendingSolve, LAT, ModalTrack, TORS, TorsionSolve, VERT};
+use crate::track::aliasing;
 use crate::track::error::TrackError;
-use crate::track::modes::{series_sums_mirrored, subtract_mirrored_points};
 use crate::track::moving_window::jump_due;
 use crate::track::newmark::{BETA, GAMMA};
-use crate::track::state::{ModalVector, PointLoad};
+use crate::track::state::{FIELDS, PointLoad};
 
 impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
     /// Stage 1, predict: q̃ = q + h q̇ + h²/4 q̈, q̃̇ = q̇ + h/2 q̈ (in place). O(MODES)
@@ -35,12 +35,12 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
 
     /// Stage 2, support forces: subtracts Φᵀ(k·Φq̃ + c·Φq̃̇) from this step's generalised
     /// forces, per sleeper and rail (vertical on w; lateral on the foot v − e_foot·θx; roll
-    /// on θx). Matrix-free: O(SUPPORTS·MODES), one pass over each row of Φ in the window's
-    /// first half, which also gives its mirror sleeper's shapes. Called by [`Self::solve`].
+    /// on θx). Every sleeper has the same support, so this is ΦᵀΦ applied to the modes'
+    /// combined spring and damper loads, in closed form ([`aliasing`]): O(MODES). Called
+    /// by [`Self::solve`].
     pub(super) fn support_forces(&mut self) {
         let sup = self.support;
         let e = self.params.rail.foot_offset_m;
-        let half = SUPPORTS.div_ceil(2);
         let st = &self.state;
         for ((q, v), f) in st
             .displacement
@@ -50,54 +50,34 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
             .zip(self.load.values.iter_mut())
         {
             // NOTE: k·Φq̃ + c·Φq̃̇ = Φ(k·q̃ + c·q̃̇): the spring and damper act on the same
-            // sleeper motion, so the modes are combined first (O(MODES)) and each sleeper
-            // needs one series sum per support direction instead of two.
+            // sleeper motion, so the modes are combined first and Φ is applied once per
+            // support direction.
             let mut vertical = [0.0; MODES];
             let mut lateral = [0.0; MODES];
-            let mut roll = [0.0; MODES];
+            let mut moment = [0.0; MODES];
             for n in 0..MODES {
                 vertical[n] = sup.vertical_stiffness_n_per_m * q[VERT][n]
                     + sup.vertical_damping_n_s_per_m * v[VERT][n];
                 lateral[n] = sup.lateral_stiffness_n_per_m * (q[LAT][n] - e * q[TORS][n])
                     + sup.lateral_damping_n_s_per_m * (v[LAT][n] - e * v[TORS][n]);
-                roll[n] = sup.roll_stiffness_n_m_per_rad * q[TORS][n]
+                let roll = sup.roll_stiffness_n_m_per_rad * q[TORS][n]
                     + sup.roll_damping_n_m_s_per_rad * v[TORS][n];
-            }
-            // The sleepers' forces. They sit symmetrically in the window (θⱼ = π(j + 1)/bays),
-            // so each row of Φ in the first half also gives its mirror sleeper's shapes
-            // (modes.rs): three mirrored series sums per row, half the rows. Each row keeps
-            // the odd-n and even-n weights [F + F′, F − F′] of its sleeper's force F and its
-            // mirror's F′, per support direction, for the scatter.
-            let mut weights = [[[0.0; 2]; 3]; SUPPORTS];
-            for (j, (w_j, phi)) in weights.iter_mut().zip(&self.shapes[..half]).enumerate() {
-                let [(w, w_image), (y, y_image), (t, t_image)] =
-                    series_sums_mirrored([&vertical, &lateral, &roll], phi);
                 // Roll moment on θx, plus the foot force's moment −e·F_y (U = ½k(v − eθ)²).
-                let (m, m_image) = (t - e * y, t_image - e * y_image);
-                *w_j = if 2 * j + 1 == SUPPORTS {
-                    // NOTE: the middle sleeper of an odd count is its own mirror: once.
-                    [[w, w], [y, y], [m, m]]
-                } else {
-                    [
-                        [w + w_image, w - w_image],
-                        [y + y_image, y - y_image],
-                        [m + m_image, m - m_image],
-                    ]
-                };
+                moment[n] = roll - e * lateral[n];
             }
             let [f_lat, f_vert, _, _, f_tors] = f;
-            subtract_mirrored_points(
+            aliasing::subtract_sleeper_gram(
+                Self::BAYS,
+                [&vertical, &lateral, &moment],
                 [f_vert, f_lat, f_tors],
-                &self.shapes[..half],
-                &weights[..half],
             );
         }
     }
 
     /// Stages 2–4: support forces at the predicted state, the per-mode implicit solve
     /// (M + (hα/2 + h²/4)·K_beam)·q̈ = Q − K_beam·(q̃ + α·q̃̇), and the correction q = q̃ + h²/4 q̈,
-    /// q̇ = q̃̇ + h/2 q̈. Clears the accumulated load. Runs [`Self::predict`] first if it has
-    /// not run this step. O(MODES) per field plus O(SUPPORTS·MODES).
+    /// q̇ = q̃̇ + h/2 q̈. Clears the accumulated load as it reads it (no separate pass). Runs
+    /// [`Self::predict`] first if it has not run this step. O(MODES) per field.
     pub fn solve(&mut self) {
         if !self.predicted {
             self.predict();
@@ -113,18 +93,20 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
             .iter_mut()
             .zip(st.velocity.values.iter_mut())
             .zip(st.acceleration.values.iter_mut())
-            .zip(self.load.values.iter())
+            .zip(self.load.values.iter_mut())
         {
             let [ql, qv, qp, qy, qt] = q;
             let [vl, vv, vp, vy, vt] = v;
             let [al, av, ap, ay, at] = a;
-            let [fl, fv, fp, fy, ft] = f;
+            let [fl, fv, fp, fy, ft] = &*f;
             let c = Newmark { hq, hv, alpha };
             c.bending(&self.vertical, [qv, qp], [vv, vp], [av, ap], [fv, fp]);
             c.bending(&self.lateral, [ql, qy], [vl, vy], [al, ay], [fl, fy]);
             c.torsion(&self.torsion, qt, vt, at, ft);
+            // NOTE: cleared rail by rail: one memset of the whole load is a `rep stos` on
+            // x86_64, which callgrind counts per byte.
+            *f = [[0.0; MODES]; FIELDS];
         }
-        self.load = ModalVector::ZERO;
         self.predicted = false;
     }
 

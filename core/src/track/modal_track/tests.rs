@@ -284,7 +284,7 @@ fn support_product_equals_the_sum_over_sleepers_of_local_springs() {
     assert!((via / direct - 1.0).abs() < 1e-11, "{via} {direct}");
 }
 
-/// The step's support forces (mirrored sleeper pairs, blocked scatter) against the plain
+/// The step's support forces (ΦᵀΦ in closed form, `aliasing.rs`) against the plain
 /// per-sleeper products of `matrices.rs`.
 fn step_support_forces_match_the_products<const M: usize, const S: usize>() {
     let mut t = ModalTrack::<M, S>::new(params()).unwrap();
@@ -324,11 +324,12 @@ fn step_support_forces_match_the_products<const M: usize, const S: usize>() {
 
 #[test]
 fn step_support_forces_are_the_support_matrix_products() {
-    // An odd sleeper count (a middle sleeper that is its own mirror) and an even one, with
-    // mode counts that leave a remainder after the four-lane sums and the eight-mode blocks.
+    // Modes that alias once (32 on 16 bays, 21 on 17), none (30 on 30: only the
+    // pinned-pinned mode 30), and over two whole periods 2N (40 on 10 bays).
     step_support_forces_match_the_products::<32, 15>();
     step_support_forces_match_the_products::<21, 16>();
     step_support_forces_match_the_products::<30, 29>();
+    step_support_forces_match_the_products::<40, 9>();
 }
 
 // ----- statics ------------------------------------------------------------------------
