@@ -105,17 +105,16 @@ fn largest(x: impl Iterator<Item = f64>) -> f64 {
 /// The total changes by two parts. One is the integrator's error, which average
 /// acceleration with explicit nonlinear forces keeps bounded and of second order in h (for
 /// an oscillator, relative amplitude (hω)²/4, no drift). The other is what the model itself
-/// does not conserve, the same at every h: the contact's roll moment includes the lateral
-/// force's lever r_p·F_y, but the wheel's roll does not move its contact point sideways
-/// in the table lookup (only in the creepages, r·φ̇), so that moment is not the gradient
-/// of the Hertz energy. It is measured against a run at h/8 (1.25e-5 s), which has almost
-/// no integrator error: 4.9 J of the 296 J disturbance (1.7 %, asserted below 2.5 %).
-/// Adding r₀·φ to the lookup's shift brings it to 0.1 J, but then the static equilibrium
-/// no longer converges on the paper's case, so the model keeps it (an open item).
+/// does not conserve, the same at every h: the contact's moments use the contact point's
+/// levers b_p and r_p, its penetration and table lookup the nominal b₀ and r₀. It is
+/// measured against a run at h/8 (1.25e-5 s), which has almost no integrator error: 0.44 J
+/// of the 296 J disturbance (0.15 %, asserted below 0.5 %). Before the lookup's shift
+/// followed the wheel's roll (r₀·φ), the roll moment r_p·F_y had no potential and this was
+/// 4.9 J.
 ///
 /// The integrator's part is each run's energy minus the reference's, sample by sample: at
 /// the production step 1e-4 s it is 1.7 J (0.6 %, asserted below 1 %), and halving h
-/// divides it by 3.96 (asserted between 3 and 6): second order.
+/// divides it by 3.8 (asserted between 3 and 6): second order.
 #[test]
 fn free_vibration_conserves_energy_to_second_order() {
     let conservative = [0.0; 3];
@@ -125,7 +124,7 @@ fn free_vibration_conserves_energy_to_second_order() {
     assert!(e > 100.0, "disturbance {e} J");
     let model = largest(reference.change_j.iter().copied());
     assert!(
-        model < 2.5e-2 * e,
+        model < 5e-3 * e,
         "model non-conservation {model} J of {e} J"
     );
 

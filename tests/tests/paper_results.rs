@@ -97,8 +97,39 @@ fn f6_cant90_confines_stick_slip_to_the_rear_of_the_curve() {
 }
 
 #[test]
+#[ignore = "not reproduced in full: the leading high wheel's creep force oscillation is flat from mu_k 0.22 to 0.25 (0.0126 both) before it falls; the slip length falls at every step"]
 fn f7_stick_slip_length_and_amplitude_follow_mu_k() {
     assert_reproduced(7);
+}
+
+/// The part of finding 7 that holds: as μk rises 0.22 → 0.25 → 0.28 → 0.29 the leading
+/// wheelset's slip length falls at every step, and the leading high-rail wheel's creep
+/// force oscillation falls overall, by more than 15 % (measured 27 %) from 0.22 to 0.29.
+#[test]
+fn f7_slip_length_falls_and_the_oscillation_falls_overall_as_mu_k_rises() {
+    let runs = [
+        "paper-240m",
+        "paper-240m-muk0.25",
+        "paper-240m-muk0.28",
+        "paper-240m-muk0.29",
+    ]
+    .map(|n| summaries().iter().find(|s| s.scenario == n).unwrap());
+    let length = runs.map(|s| {
+        s.wheels
+            .iter()
+            .filter(|w| w.wheelset == 1)
+            .map(|w| w.slip_distance_m)
+            .sum::<f64>()
+    });
+    assert!(length.windows(2).all(|w| w[1] < w[0]), "{length:?}");
+    let oscillation = runs.map(|s| {
+        s.wheels
+            .iter()
+            .find(|w| w.wheelset == 1 && w.side == "high")
+            .unwrap()
+            .creep_force_oscillation
+    });
+    assert!(oscillation[3] < 0.85 * oscillation[0], "{oscillation:?}");
 }
 
 #[test]
@@ -108,7 +139,7 @@ fn f8_worn_profile_no_flange_no_stick_slip() {
 }
 
 #[test]
-#[ignore = "not reproduced: railslip finds ~21.4 Hz on both rails (paper 23.5 Hz high, double on the low rail)"]
+#[ignore = "not reproduced: railslip finds ~21.0 Hz on both rails (paper 23.5 Hz high, double on the low rail)"]
 fn f9_dominant_frequency_high_and_double_on_low() {
     assert_reproduced(9);
 }

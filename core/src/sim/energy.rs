@@ -29,11 +29,9 @@
 //!
 //! Not conservative by construction, and so not balanced here: the moving load's work on
 //! the rails at speed V (a wheel's force times `V·∂w/∂x` at the contact), the creep forces,
-//! and the contact's non-potential roll terms. The wheel's roll moment includes the
-//! lateral force's lever `r_p·F_y` (and `b_p`, not `b₀`), but the wheel's roll does not
-//! move its contact point sideways in the table lookup, so that part of the moment is not
-//! the gradient of the Hertz energy: 1.7 % of a free vibration's energy in the test, the
-//! same at every h.
+//! and the small non-potential part of the contact's moments: they use the contact
+//! point's own levers `b_p` and `r_p`, the penetration and the lookup the nominal `b₀` and
+//! `r₀` (0.15 % of a free vibration's energy in the test, the same at every h).
 
 use super::Simulation;
 use super::step::{Predicted, SIDES};
@@ -42,7 +40,11 @@ use crate::wagon::body_loads::{body_loads, mass_diagonal};
 use crate::wagon::dof::{WAGON_DOF, WheelsetId};
 use crate::wagon::frames::{WagonFrames, wagon_frames};
 
-/// The coupled system's mechanical energy at one instant, J, by part (module docs).
+/// The coupled system's mechanical energy at one instant, J, by part: wagon kinetic (½Σmv²
+/// over the 78 DOFs), the elements' elastic energy, the body loads' potential (gravity and
+/// centrifugal, −Σ Q·q, exact while they do not change along the alignment), the wheels'
+/// Hertz energy (Σ (2/5)·N·δ) and the rails' kinetic and strain energy. Potentials are
+/// from the nominal position and undeflected rails, so only changes matter.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Energy {
@@ -74,8 +76,9 @@ impl Energy {
 }
 
 impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
-    /// The mechanical energy now, by part ([`Energy`]; what it counts and when it is
-    /// conserved: the [module docs](self)). A diagnostic, O(SUPPORTS·MODES) and a contact
+    /// The mechanical energy now, by part ([`Energy`], whose docs say what it counts; it
+    /// is conserved in free vibration without damping or friction on straight track, to
+    /// second order in h, tests/tests/energy.rs). A diagnostic, O(SUPPORTS·MODES) and a contact
     /// evaluation per wheel: not for every step of a real-time run. Changes nothing. After
     /// a [fault](Self::fault) that left a wheel outside the track window, `contact_j` is NaN.
     pub fn energy(&self) -> Energy {

@@ -135,6 +135,7 @@ fn anchor_to_deflected_rails<const MODES: usize, const SUPPORTS: usize>(
             let sigma = if side == Side::Left { 1.0 } else { -1.0 };
             let offset_m = geometry.rigid().map_or(0.0, |p| sigma * p.rail_y_m);
             let s = &mut sim.statics[i.index()];
+            s.wheel_roll_rad = q[dof::wheel_roll(i).get()];
             s.rail_lateral_m = rail_motion.head_lateral_m;
             s.rail_vertical_m = rail_motion.vertical_m + rail_motion.torsion_rad * offset_m;
         }
@@ -164,6 +165,7 @@ fn reference_contacts<const MODES: usize, const SUPPORTS: usize>(
             rail_vertical_m: 0.0,
             rail_lateral_m: 0.0,
             wheel_y_m: wheel_y,
+            wheel_roll_rad: 0.0,
         };
     }
     out
@@ -252,9 +254,12 @@ fn evaluate_contacts<const MODES: usize, const SUPPORTS: usize>(
         let Ok(shapes) = sim.track.point_shapes(track_state.s_m) else {
             continue;
         };
+        // NOTE: no roll shift: the equilibrium's wheel rolls become its reference
+        // (`anchor_to_deflected_rails`), so a zero shift here is the step's at equilibrium.
         let cond = ContactConditions {
             speed_mps: sim.state.speed_mps,
             curvature_per_m: track_state.curvature_per_m,
+            roll_shift_radius_m: 0.0,
             ..sim.conditions
         };
         for wheel in SIDES {

@@ -313,5 +313,6 @@ fn contact_conditions(
         half_contact_spacing_m: params.wagon.wheelset.contact_half_spacing_m,
         shear_modulus_pa: params.elastic.shear_modulus_pa(),
         gamma_h_s: 0.5 * params.step_s,
+        roll_shift_radius_m: r0,
     })
 }

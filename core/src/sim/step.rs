@@ -165,7 +165,7 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
         let rail_motion =
             RailMotion::from_track(self.track.rail_contact_at(rail, shapes), flexibility);
         let motion = wheel_motion(p, w, i, side);
-        let shift_m = wheel_contact::shift_m(&motion, &rail_motion, stat);
+        let shift_m = wheel_contact::shift_m(&motion, &rail_motion, stat, cond);
         let lookup = TableLookup::at(&self.table, &self.laws, side, shift_m);
         wheel_contact::evaluate(
             &lookup,

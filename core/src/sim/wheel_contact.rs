@@ -20,8 +20,11 @@
 //! Δᵢ = Δ_ref + [z₀(s) + σ·b₀·φ₀(s)] − [z_w + σ·b₀·φᵢ] + (w_c − w_c,static)
 //!
 //! with w_c the rail's upward displacement at the contact point (centre deflection plus
-//! torsion × the contact's offset on the head) and s = y_w − (u_head − u_head,static). The
-//! static rail values are the reference the equilibrium sits on (`equilibrium.rs`). Each present point p adds its own gap:
+//! torsion × the contact's offset on the head) and
+//! s = y_w + r₀·(φᵢ − φᵢ,static) − (u_head − u_head,static): the table's shift is the
+//! wheel's lateral position at the contact level, r₀ below the axle, which the wheel's roll
+//! moves. The static rail values and rolls are the reference the equilibrium sits on
+//! (`equilibrium.rs`). Each present point p adds its own gap:
 //! δv,p = Δᵢ − gap_p, normal penetration δn,p = δv,p·cos γ_p, and N_p = (δn,p/G_p)^{3/2}
 //! (Hertz). Evaluating each wheel at its own rail's relative shift, with the rigid pose of
 //! that shift, is exact when both rails move alike and first-order otherwise.
@@ -136,6 +139,10 @@ pub struct ContactConditions {
     pub shear_modulus_pa: f64,
     /// γ·h of the integrator, s: how a force this step changes the rail's velocity.
     pub gamma_h_s: f64,
+    /// How far below the axle a wheel's roll turns its contact point, m: the roll away from
+    /// the static roll moves the point sideways by this times the roll (`wheel_contact::shift_m`). r₀ in
+    /// the step; 0 in the statics, whose equilibrium roll is the reference.
+    pub roll_shift_radius_m: f64,
 }
 
 /// This wheel's static reference: the values at which the start is in equilibrium.
@@ -149,6 +156,9 @@ pub struct StaticContact {
     pub rail_lateral_m: f64,
     /// Contact position on the wheel profile at zero shift, m (for the lateral arm).
     pub wheel_y_m: f64,
+    /// The wheel's roll at the static equilibrium, rad: the reference of the roll's
+    /// sideways move of the contact (`wheel_contact::shift_m`).
+    pub wheel_roll_rad: f64,
 }
 
 /// What one wheel's contact produces.
@@ -171,8 +181,19 @@ pub struct WheelForces {
 
 /// The wheel's lateral shift relative to its rail head's static position, m (+left): the
 /// contact table's index.
-pub fn shift_m(wheel: &WheelMotion, rail: &RailMotion, stat: &StaticContact) -> f64 {
-    wheel.y_m - (rail.head_lateral_m - stat.rail_lateral_m)
+///
+/// The table's shift is the wheel's lateral position at the contact level, r₀ below the
+/// axle, so the wheel's roll away from its static roll, φᵢ − φᵢ,static, moves it by
+/// r₀·(φᵢ − φᵢ,static) (as the creepages' r·φ̇). With it, the roll moment of the lateral
+/// force, r·F_y, is the Hertz energy's gradient, as the vertical one is (`sim::energy`).
+pub fn shift_m(
+    wheel: &WheelMotion,
+    rail: &RailMotion,
+    stat: &StaticContact,
+    cond: &ContactConditions,
+) -> f64 {
+    let roll_m = cond.roll_shift_radius_m * (wheel.roll_rad - stat.wheel_roll_rad);
+    wheel.y_m + roll_m - (rail.head_lateral_m - stat.rail_lateral_m)
 }
 
 /// What the contact table and the precomputed laws give at one wheel's shift.
