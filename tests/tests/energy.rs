@@ -32,18 +32,8 @@ fn undamped(step_s: f64, [wedge, bowl, bearer]: [f64; 3]) -> SimParams {
         mu_static: 1e-6,
         mu_kinetic: 1e-6,
     };
+    p.wagon = p.wagon.undamped();
     let w = &mut p.wagon;
-    let pr = &mut w.primary;
-    pr.longitudinal_n_s_per_m = 0.0;
-    pr.lateral_n_s_per_m = 0.0;
-    pr.vertical_n_s_per_m = 0.0;
-    pr.roll_n_m_s_per_rad = 0.0;
-    pr.yaw_n_m_s_per_rad = 0.0;
-    w.spring_nest.damping_factor_s = 0.0;
-    w.centre_bowl.vertical_n_s_per_m = 0.0;
-    w.wheelset.axle_torsion_n_m_s_per_rad = 0.0;
-    w.wheelset.axle_roll_bending_n_m_s_per_rad = 0.0;
-    w.wheelset.axle_yaw_bending_n_m_s_per_rad = 0.0;
     w.wedge.mu = wedge;
     w.centre_bowl.mu = bowl;
     w.side_bearing.mu = bearer;

@@ -376,6 +376,25 @@ impl WagonParams {
         self
     }
 
+    /// This set with every viscous term at zero (adapters, nests, centre bowls, flexible
+    /// axles); the friction contacts are kept. With friction off too (`mu` 0 in the wedges,
+    /// bowls and side bearers) the elements are conservative: the energy tests' wagon.
+    pub fn undamped(mut self) -> Self {
+        let pr = &mut self.primary;
+        pr.longitudinal_n_s_per_m = 0.0;
+        pr.lateral_n_s_per_m = 0.0;
+        pr.vertical_n_s_per_m = 0.0;
+        pr.roll_n_m_s_per_rad = 0.0;
+        pr.yaw_n_m_s_per_rad = 0.0;
+        self.spring_nest.damping_factor_s = 0.0;
+        self.centre_bowl.vertical_n_s_per_m = 0.0;
+        let w = &mut self.wheelset;
+        w.axle_torsion_n_m_s_per_rad = 0.0;
+        w.axle_roll_bending_n_m_s_per_rad = 0.0;
+        w.axle_yaw_bending_n_m_s_per_rad = 0.0;
+        self
+    }
+
     /// Total mass of the wagon (kg): car body, 2 bolsters, 4 side frames, 4 wheelsets.
     pub fn total_mass_kg(&self) -> f64 {
         self.car_body.mass_kg

@@ -116,11 +116,7 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
             let Ok(shapes) = self.track.point_shapes(station.s_m) else {
                 return f64::NAN;
             };
-            let cond = super::ContactConditions {
-                speed_mps: self.state.speed_mps,
-                curvature_per_m: station.curvature_per_m,
-                ..self.conditions
-            };
+            let cond = self.running_conditions(station.curvature_per_m);
             let flexibility = self.track.point_flexibility_per_kg(&shapes);
             for (side, rail, dside) in SIDES {
                 let i = w.wheel(dside).index();

@@ -118,11 +118,7 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
                 .map_err(|_| Divergence::OutsideWindow {
                     wheel: w.wheel(dof::Side::Left),
                 })?;
-            let cond = ContactConditions {
-                speed_mps: self.state.speed_mps,
-                curvature_per_m: track_state.curvature_per_m,
-                ..self.conditions
-            };
+            let cond = self.running_conditions(track_state.curvature_per_m);
             // NOTE: one flexibility per wheelset: both rails have the same modes.
             let flexibility = self.track.point_flexibility_per_kg(&shapes);
             for (side, rail, dside) in SIDES {
@@ -143,6 +139,17 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
             }
         }
         Ok(())
+    }
+
+    /// This step's contact conditions at a wheelset on track curvature `curvature_per_m`
+    /// (1/m): the speed in force (a command may have changed it) and the constants.
+    #[inline(always)]
+    pub(super) fn running_conditions(&self, curvature_per_m: f64) -> ContactConditions {
+        ContactConditions {
+            speed_mps: self.state.speed_mps,
+            curvature_per_m,
+            ..self.conditions
+        }
     }
 
     /// One wheel's contact: the rail's motion under it, the table lookup at its shift and

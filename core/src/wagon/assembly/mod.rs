@@ -98,6 +98,15 @@ fn secondary_joint(p: &WagonParams, s: SideframeId, x_m: f64, z_m: f64) -> Joint
     )
 }
 
+/// The two wedge columns of a side frame, j = 0 front and 1 rear: each one's x from the
+/// bogie centre (m) and the sign that turns the bogie frame's x and y into the wedge's.
+/// Column 0 is ahead of the bolster end: its wedge frame's x (column → bolster) points
+/// backwards, a 180° turn about z that flips x and y.
+fn wedge_columns(p: &WagonParams) -> [(f64, f64); 2] {
+    let x = p.geometry.wedge_half_spacing_m;
+    [(x, -1.0), (-x, 1.0)]
+}
+
 /// The centre bowl (and side bearers) of bolster `b`.
 fn bowl_joint(p: &WagonParams, b: BolsterId) -> Joint {
     let g = &p.geometry;
@@ -182,15 +191,7 @@ fn secondaries(
             .force([d.x_m, d.y_m, d.z_m], [dv.x_mps, dv.y_mps, dv.z_mps]);
         nest.apply_force_same_frame(f, out);
 
-        // Column j = 0 is ahead of the bolster end: its wedge frame's x (column → bolster)
-        // points backwards, a 180° turn about z that flips x and y.
-        for (j, (x, flip)) in [
-            (g.wedge_half_spacing_m, -1.0),
-            (-g.wedge_half_spacing_m, 1.0),
-        ]
-        .into_iter()
-        .enumerate()
-        {
+        for (j, (x, flip)) in wedge_columns(p).into_iter().enumerate() {
             let k = 2 * s.index() + j;
             let joint = secondary_joint(p, s, x, g.wedge_height_m);
             let d = joint.translation_same_frame(q);

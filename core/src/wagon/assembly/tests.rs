@@ -17,19 +17,7 @@ fn state(seed: u64, amp: f64) -> [f64; WAGON_DOF] {
 /// The loaded wagon with every viscous term off: the elements are then conservative while
 /// the friction contacts stick.
 fn undamped() -> WagonParams {
-    let mut p = WagonParams::loaded();
-    let pr = &mut p.primary;
-    pr.longitudinal_n_s_per_m = 0.0;
-    pr.lateral_n_s_per_m = 0.0;
-    pr.vertical_n_s_per_m = 0.0;
-    pr.roll_n_m_s_per_rad = 0.0;
-    pr.yaw_n_m_s_per_rad = 0.0;
-    p.spring_nest.damping_factor_s = 0.0;
-    p.centre_bowl.vertical_n_s_per_m = 0.0;
-    p.wheelset.axle_torsion_n_m_s_per_rad = 0.0;
-    p.wheelset.axle_roll_bending_n_m_s_per_rad = 0.0;
-    p.wheelset.axle_yaw_bending_n_m_s_per_rad = 0.0;
-    p
+    WagonParams::loaded().undamped()
 }
 
 /// Nominal CoG of every body in the car body's frame on straight track (m), and whether
@@ -342,4 +330,99 @@ fn car_body_centred_on_the_chord_sits_on_its_bowls_on_the_arc() {
         assert!(libm::fabs(d.z_m) < 2e-5, "{b:?}: {d:?}");
         assert!(libm::fabs(d.yaw_rad + b.sign() * a / r * libm::cos(phi)) < 1e-12);
     }
+}
+
+// ----- stored energy (energy.rs) ---------------------------------------------------
+
+/// The energy is the forces' potential: at rest (no damping force) with every friction
+/// contact sticking, −∂E/∂q by central differences equals the element forces on all 78
+/// DOFs, on straight track and on the paper's arc (frames offset and turned), with the
+/// sliders off their relaxed positions. Tolerance 1e-9 of the largest force (≈ 5e5 N):
+/// the differences' rounding is ~1e-16 × 100 J / 2e-7 m ≈ 5e-8 N, and the weakest
+/// spring's share at these amplitudes, an adapter's roll (55 kN m/rad × 0.1 mrad =
+/// 5.5 N m), is still four orders above it: a 10 % error there fails.
+#[test]
+fn minus_the_gradient_is_the_element_force() {
+    let p = WagonParams::loaded();
+    let alignment = Alignment::new(CurveParams::paper_240m()).expect("alignment");
+    let arc = wagon_frames(&alignment, &p.geometry, 150.0, 13.9);
+    // On the arc the car body sits on its bowls shifted a versine inward
+    // (`car_body_centred_on_the_chord_sits_on_its_bowls_on_the_arc`).
+    let mut on_arc = [0.0; WAGON_DOF];
+    let (a, r) = (p.geometry.bogie_half_distance_m, 240.0);
+    let e = r * (1.0 - libm::cos(a / r));
+    let phi = arc.bodies.car_body.roll_rad;
+    on_arc[dof::carbody(Axis::Y).get()] = e * libm::cos(phi);
+    on_arc[dof::carbody(Axis::Z).get()] = -e * libm::sin(phi);
+    let zero = [0.0; WAGON_DOF];
+    for (seed, frames, base) in [(1, FrameOffsets::ZERO, zero), (2, arc.offsets, on_arc)] {
+        // 0.1 mm and 0.1 mrad: inside every slider's pre-sliding range (≥ 0.2 mm).
+        let mut q = state(seed, 1e-4);
+        for (x, b) in q.iter_mut().zip(base) {
+            *x += b;
+        }
+        // Sliders off their relaxed positions by up to 30 µm; the bowl points' relative
+        // to where the points are (the arc's frames move them by a millimetre).
+        let offsets = state(seed + 10, 6e-5);
+        let mut state = ElementState::default();
+        for (k, w) in state.wedges.iter_mut().enumerate() {
+            w.column.slider_m = [offsets[2 * k], offsets[2 * k + 1]];
+        }
+        for b in BolsterId::ALL {
+            let (d, _) =
+                bowl_joint(&p, b).relative(&frames.car_body_on_bolster[b.index()], &q, &zero);
+            let points = p.centre_bowl.points_m();
+            for (i, slider) in state.centre_bowls[b.index()].points.iter_mut().enumerate() {
+                let u = d.point_m(points[i]);
+                let k = 16 + 8 * b.index() + 2 * i;
+                slider.slider_m = [u[0] + offsets[k], u[1] + offsets[k + 1]];
+            }
+        }
+        let (f, after) = element_forces(&p, &q, &zero, &frames, &state);
+        // (The side bearers' caps, frictionless by default, follow any motion.)
+        assert_eq!(
+            (after.wedges, after.centre_bowls),
+            (state.wedges, state.centre_bowls),
+            "seed {seed}: a contact slid; the test needs sticking"
+        );
+        let scale = f.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        let h = 1e-7;
+        for k in 0..WAGON_DOF {
+            let (mut plus, mut minus) = (q, q);
+            plus[k] += h;
+            minus[k] -= h;
+            let de = element_energy_j(&p, &plus, &frames, &state)
+                - element_energy_j(&p, &minus, &frames, &state);
+            let gradient_force = -de / (2.0 * h);
+            assert!(
+                (gradient_force - f[k]).abs() < 1e-9 * scale,
+                "seed {seed}, DOF {k}: −∂E/∂q = {gradient_force} vs force {}",
+                f[k]
+            );
+        }
+    }
+}
+
+/// Nothing is stored at nominal with relaxed sliders, and a sliding contact stores at
+/// most its Coulomb limit: pushing the car body 5 mm sideways on its bowls stores in
+/// the bowl points no more than (μN)²/(2k_t) each.
+#[test]
+fn nominal_stores_nothing_and_sliding_stores_the_limit() {
+    let p = WagonParams::loaded();
+    let zero = [0.0; WAGON_DOF];
+    let none = ElementState::default();
+    assert_eq!(element_energy_j(&p, &zero, &FrameOffsets::ZERO, &none), 0.0);
+    let mut q = zero;
+    q[1] = 5e-3; // car body lateral
+    let stored = element_energy_j(&p, &q, &FrameOffsets::ZERO, &none);
+    let b = &p.centre_bowl;
+    let limit_per_point = (b.mu * b.preload_n).powi(2) / (2.0 * b.tangential_n_per_m);
+    let rim = 0.5 * b.rim_stop_n_per_m * (5e-3 - b.rim_clearance_m).powi(2);
+    // Two bowls of four points, plus the rim stops; the bowls' springs are unloaded by
+    // the lateral shift alone (no vertical motion).
+    let expected = 2.0 * (4.0 * limit_per_point + rim);
+    assert!(
+        (stored - expected).abs() < 1e-9 * expected,
+        "{stored} J vs {expected} J"
+    );
 }
