@@ -265,7 +265,7 @@ mod tests {
 
     /// Property: over 100 000 seeded random inputs (forces ±1e6 N, μ in 0.05 … 1, N in
     /// 1 … 2e5 N), |F′| ≤ μN (to 1e-15 relative, ≈ 5 ulp: rounding of u, ε, the scaled
-    /// components and the hypot), the direction is kept (cross product ≤ 1e-12 |F||F′|),
+    /// components and the square root), the direction is kept (cross product ≤ 1e-12 |F||F′|),
     /// and ε ∈ (0, 1].
     #[test]
     fn never_above_mu_n_and_keeps_direction() {

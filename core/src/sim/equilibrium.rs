@@ -257,10 +257,8 @@ fn evaluate_contacts<const MODES: usize, const SUPPORTS: usize>(
         // NOTE: no roll shift: the equilibrium's wheel rolls become its reference
         // (`anchor_to_deflected_rails`), so a zero shift here is the step's at equilibrium.
         let cond = ContactConditions {
-            speed_mps: sim.state.speed_mps,
-            curvature_per_m: track_state.curvature_per_m,
             roll_shift_radius_m: 0.0,
-            ..sim.conditions
+            ..sim.running_conditions(track_state.curvature_per_m)
         };
         for wheel in SIDES {
             let i = w.wheel(wheel.2).index();

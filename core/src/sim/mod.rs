@@ -308,6 +308,8 @@ fn contact_conditions(
     }
     Ok(ContactConditions {
         speed_mps: params.speed_mps,
+        inverse_speed_s_per_m: 1.0 / params.speed_mps,
+        nominal_spin_rad_s: params.speed_mps / r0,
         curvature_per_m: 0.0,
         nominal_radius_m: r0,
         half_contact_spacing_m: params.wagon.wheelset.contact_half_spacing_m,

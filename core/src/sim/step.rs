@@ -147,6 +147,8 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
     pub(super) fn running_conditions(&self, curvature_per_m: f64) -> ContactConditions {
         ContactConditions {
             speed_mps: self.state.speed_mps,
+            inverse_speed_s_per_m: 1.0 / self.state.speed_mps,
+            nominal_spin_rad_s: self.state.speed_mps / self.conditions.nominal_radius_m,
             curvature_per_m,
             ..self.conditions
         }

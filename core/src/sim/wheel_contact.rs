@@ -129,6 +129,11 @@ pub struct WheelMotion {
 pub struct ContactConditions {
     /// Running speed V, m/s (> 0).
     pub speed_mps: f64,
+    /// 1/V, s/m: the creepages' divisor, taken once per wheelset rather than three times
+    /// per contact point.
+    pub inverse_speed_s_per_m: f64,
+    /// The wheels' nominal spin V/r₀, rad/s.
+    pub nominal_spin_rad_s: f64,
     /// Track curvature at the wheelset, 1/m (+ = curving left).
     pub curvature_per_m: f64,
     /// Nominal rolling radius r₀, m.
@@ -341,18 +346,18 @@ fn evaluate_point(
     } else {
         (0.0, 0.0)
     };
-    let v = cond.speed_mps;
+    let (v, inv_v) = (cond.speed_mps, cond.inverse_speed_s_per_m);
     let r_p = p.rolling_radius_m;
     let b_p = cond.half_contact_spacing_m + (p.wheel_y_m - stat.wheel_y_m);
-    let omega = v / cond.nominal_radius_m + wheel.spin_rad_s;
+    let omega = cond.nominal_spin_rad_s + wheel.spin_rad_s;
     let yaw_rate = wheel.yaw_rad_s + v * cond.curvature_per_m;
     let lateral_slip_mps =
         (wheel.vy_mps + r_p * wheel.roll_rad_s - rail.head_lateral_mps - v * wheel.yaw_rad) * cos_g
             + sigma * sin_g * (wheel.vz_mps + sigma * b_p * wheel.roll_rad_s - rail_up_mps);
     let creepage = Creepage {
-        longitudinal: (v + wheel.vx_mps - sigma * b_p * yaw_rate - omega * r_p) / v,
-        lateral: lateral_slip_mps / v,
-        spin_per_m: ((yaw_rate - rail.yaw_rad_s) * cos_g - sigma * omega * sin_g) / v,
+        longitudinal: (v + wheel.vx_mps - sigma * b_p * yaw_rate - omega * r_p) * inv_v,
+        lateral: lateral_slip_mps * inv_v,
+        spin_per_m: ((yaw_rate - rail.yaw_rad_s) * cos_g - sigma * omega * sin_g) * inv_v,
     };
     let mut creepage = creepage;
     let (forces, adhesion) = if normal_n > 0.0 {
@@ -424,7 +429,7 @@ fn implicit_lateral_creepage(
     let ab = a_m * b_m;
     let g_ab = cond.shear_modulus_pa * ab;
     let c_y = g_ab * law_p.kalker.c22;
-    let d = c_y / cond.speed_mps * cond.gamma_h_s * flexibility;
+    let d = c_y * cond.inverse_speed_s_per_m * cond.gamma_h_s * flexibility;
     let spin_part = g_ab * libm::sqrt(ab) * law_p.kalker.c23 * creepage.spin_per_m;
     // F̃ = −c_y·ξ̃y − S;  F = (F̃ + d·F_prev)/(1 + d) = −c_y·ξy − S.
     let predicted_n = -c_y * creepage.lateral - spin_part;
