@@ -145,8 +145,9 @@ pub struct ContactConditions {
     /// γ·h of the integrator, s: how a force this step changes the rail's velocity.
     pub gamma_h_s: f64,
     /// How far below the axle a wheel's roll turns its contact point, m: the roll away from
-    /// the static roll moves the point sideways by this times the roll (`wheel_contact::shift_m`). r₀ in
-    /// the step; 0 in the statics, whose equilibrium roll is the reference.
+    /// the static roll moves the point sideways by this times the roll
+    /// (`wheel_contact::shift_m`). r₀ in the step; 0 in the statics, whose equilibrium roll
+    /// is the reference.
     pub roll_shift_radius_m: f64,
 }
 
