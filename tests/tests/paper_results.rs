@@ -17,6 +17,14 @@ fn summaries() -> &'static [Summary] {
     })
 }
 
+/// The run of built-in scenario `name`.
+fn summary(name: &str) -> &'static Summary {
+    summaries()
+        .iter()
+        .find(|s| s.scenario == name)
+        .unwrap_or_else(|| panic!("{name} is among the report's runs"))
+}
+
 fn finding(id: u8) -> Finding {
     let all = evaluate(&Results(summaries()));
     all.into_iter()
@@ -46,10 +54,7 @@ fn f2_no_stick_slip_on_420m() {
 
 #[test]
 fn f2_the_margin_to_saturation_is_positive_on_420m() {
-    let s = summaries()
-        .iter()
-        .find(|s| s.scenario == "paper-420m")
-        .unwrap();
+    let s = summary("paper-420m");
     for w in &s.wheels {
         assert!(w.min_saturation_margin > 0.0, "{w:?}");
         // The micro-slips of f2 are short: far below one stick–slip wavelength.
@@ -66,8 +71,8 @@ fn f3_no_stick_slip_at_high_friction_and_the_margin_shrinks() {
 #[test]
 fn f3_the_margin_shrinks_as_mu_s_falls() {
     let m = |n: &str| {
-        let s = summaries().iter().find(|s| s.scenario == n).unwrap();
-        s.wheels
+        summary(n)
+            .wheels
             .iter()
             .map(|w| w.min_saturation_margin)
             .fold(f64::INFINITY, f64::min)
@@ -113,7 +118,7 @@ fn f7_slip_length_falls_and_the_oscillation_falls_overall_as_mu_k_rises() {
         "paper-240m-muk0.28",
         "paper-240m-muk0.29",
     ]
-    .map(|n| summaries().iter().find(|s| s.scenario == n).unwrap());
+    .map(summary);
     let length = runs.map(|s| {
         s.wheels
             .iter()
@@ -146,10 +151,7 @@ fn f9_dominant_frequency_high_and_double_on_low() {
 
 #[test]
 fn f9_the_high_rail_frequency_is_reported_beside_the_sleeper_passing() {
-    let s = summaries()
-        .iter()
-        .find(|s| s.scenario == "paper-240m")
-        .unwrap();
+    let s = summary("paper-240m");
     assert!((s.sleeper_passing_hz - (50.0 / 3.6) / 0.685).abs() < 1e-9);
     let f = s.wheels[0]
         .dominant_hz

@@ -145,52 +145,31 @@ fn bad_sweeps_are_refused_before_anything_runs() {
     let (dir, base) = scratch("bad");
     let out = dir.join("out");
     let o = out.to_str().unwrap();
-    let e = railslip_rejects(&[
-        "sweep",
-        "--base",
-        &base,
-        "--param",
-        "raduis_m=200",
-        "--out",
-        o,
-    ]);
-    assert!(e.contains("radius_m"), "{e}");
-    let e = railslip_rejects(&[
-        "sweep",
-        "--base",
-        &base,
-        "--param",
-        "radius_m=-1",
-        "--out",
-        o,
-    ]);
-    assert!(e.contains("out of range"), "{e}");
-    let e = railslip_rejects(&["sweep", "--base", &base, "--param", "speed_kmh", "--out", o]);
-    assert!(e.contains("KEY=V1"), "{e}");
-    let e = railslip_rejects(&[
-        "sweep",
-        "--base",
-        &base,
-        "--param",
-        "mu_s=0.3",
-        "--out",
-        o,
-        "--shard-index",
-        "2",
-        "--shard-count",
-        "2",
-    ]);
-    assert!(e.contains("shard"), "{e}");
-    let e = railslip_rejects(&[
-        "sweep",
-        "--base",
-        "paper-999m",
-        "--param",
-        "mu_s=0.3",
-        "--out",
-        o,
-    ]);
-    assert!(e.contains("unknown scenario"), "{e}");
+    // Each bad sweep (base, its other arguments) and what its error must name.
+    let cases: [(&str, &[&str], &str); 5] = [
+        (&base, &["--param", "raduis_m=200"], "radius_m"),
+        (&base, &["--param", "radius_m=-1"], "out of range"),
+        (&base, &["--param", "speed_kmh"], "KEY=V1"),
+        (
+            &base,
+            &[
+                "--param",
+                "mu_s=0.3",
+                "--shard-index",
+                "2",
+                "--shard-count",
+                "2",
+            ],
+            "shard",
+        ),
+        ("paper-999m", &["--param", "mu_s=0.3"], "unknown scenario"),
+    ];
+    for (base, rest, expected) in cases {
+        let mut args = vec!["sweep", "--base", base, "--out", o];
+        args.extend_from_slice(rest);
+        let e = railslip_rejects(&args);
+        assert!(e.contains(expected), "{args:?}: {e}");
+    }
     assert!(!out.exists(), "nothing was written");
     // Another sweep's directory is not mixed into.
     let a = dir.join("a");

@@ -129,7 +129,7 @@ fn anchor_to_deflected_rails<const MODES: usize, const SUPPORTS: usize>(
         for (side, rail, dside) in SIDES {
             let i = w.wheel(dside);
             let rail_motion =
-                RailMotion::from_track(&sim.track.rail_point_at(rail, &shapes), [0.0; 2]);
+                RailMotion::from_track(&sim.track.rail_contact_at(rail, &shapes), [0.0; 2]);
             let y = q[dof::wheelset(w, Translation::Y).get()];
             let geometry = sim.table.at_clamped(side, y);
             let sigma = if side == Side::Left { 1.0 } else { -1.0 };

@@ -172,7 +172,7 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
         let i = w.wheel(dside);
         let stat = &self.statics[i.index()];
         let rail_motion =
-            RailMotion::from_track(self.track.rail_contact_at(rail, shapes), flexibility);
+            RailMotion::from_track(&self.track.rail_contact_at(rail, shapes), flexibility);
         let motion = wheel_motion(p, w, i, side);
         let shift_m = wheel_contact::shift_m(&motion, &rail_motion, stat, cond);
         let lookup = TableLookup::at(&self.table, &self.laws, side, shift_m);

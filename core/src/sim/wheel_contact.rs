@@ -80,10 +80,8 @@ pub struct RailMotion {
 
 impl RailMotion {
     /// Converts the track's rail point (y right, z down) to the wagon's frame, with the
-    /// point's flexibility (a sign-free quantity). Takes a whole
-    /// [`RailPoint`](crate::track::RailPoint) too.
-    pub fn from_track(p: impl Into<RailContactPoint>, flexibility_per_kg: [f64; 2]) -> Self {
-        let p = p.into();
+    /// point's flexibility (a sign-free quantity).
+    pub fn from_track(p: &RailContactPoint, flexibility_per_kg: [f64; 2]) -> Self {
         Self {
             head_lateral_m: -p.head_lateral_m,
             head_lateral_mps: -p.head_lateral_mps,

@@ -42,7 +42,7 @@
 //! | stage | cost |
 //! |---|---|
 //! | predict, solve, correct | O(n_m) per field (2 × 2 block per mode) |
-//! | each contact: [`ModalTrack::point_shapes`], then [`ModalTrack::rail_point_at`] and [`ModalTrack::add_load_at`] | O(n_m), one `sincos` |
+//! | each contact: [`ModalTrack::point_shapes`], then [`ModalTrack::rail_contact_at`] and [`ModalTrack::add_load_at`] | O(n_m), one `sincos` |
 //! | supports | O(n_m) ([`aliasing`]) |
 //! | window jump (rare) | O(n_m²) per field |
 //!
@@ -54,7 +54,7 @@
 //! predicted rail state; the jump must see the corrected state and no pending load):
 //!
 //! 1. [`ModalTrack::predict`];
-//! 2. at each contact, [`ModalTrack::point_shapes`] (once), [`ModalTrack::rail_point_at`] →
+//! 2. at each contact, [`ModalTrack::point_shapes`] (once), [`ModalTrack::rail_contact_at`] →
 //!    contact forces → [`ModalTrack::add_load_at`];
 //! 3. [`ModalTrack::solve`] (supports, per-mode solve, correct);
 //! 4. [`ModalTrack::shift_window_if_due`] with the leading contact's position.

@@ -3,7 +3,7 @@
 
 use super::*;
 use crate::track::support::SupportLayer;
-use crate::track::{PointLoad, RailSection, TrackParams, WindowParams};
+use crate::track::{PointLoad, RailContactPoint, RailSection, TrackParams, WindowParams};
 
 type Small = ModalTrack<32, 15>;
 
@@ -659,6 +659,11 @@ fn shared_shapes_give_the_same_motion_and_loads() {
     assert_eq!(
         a.rail_point_at(Rail::Left, &shapes),
         b.rail_point(Rail::Left, x).unwrap()
+    );
+    // The contact's subset is the same values, bit for bit.
+    assert_eq!(
+        a.rail_contact_at(Rail::Left, &shapes),
+        RailContactPoint::from(&a.rail_point_at(Rail::Left, &shapes))
     );
     a.add_load_at(Rail::Left, &shapes, &load);
     b.add_load(Rail::Left, x, &load).unwrap();
