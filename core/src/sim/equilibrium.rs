@@ -101,13 +101,7 @@ pub(super) fn settle<const MODES: usize, const SUPPORTS: usize>(
     sim.state.elements = ElementState::default();
     sim.state.friction = [[StickSlipState::default(); 2]; WHEELS];
     sim.state.lateral_prev_n = lateral_prev;
-    for (i, c) in contacts.iter().enumerate() {
-        let mut o = c.output;
-        // NOTE: the same expression as the step's `record_contacts`.
-        o.creep_force_factor = libm::sqrt(o.fx_n * o.fx_n + o.fy_n * o.fy_n) / sim.static_load_n[i];
-        o.saturation_value = sim.state.law.mu_static() * o.normal_n / sim.static_load_n[i];
-        sim.output.wheels[i] = o;
-    }
+    sim.record_contacts(&contacts);
     Ok(())
 }
 

@@ -267,8 +267,9 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
         e
     }
 
-    /// Copies the contacts' outputs, with the creep force factor and saturation value.
-    fn record_contacts(&mut self, contacts: &[WheelForces; WHEELS]) {
+    /// Copies the contacts' outputs, with the creep force factor and saturation value (the
+    /// step's and the static equilibrium's).
+    pub(super) fn record_contacts(&mut self, contacts: &[WheelForces; WHEELS]) {
         let mu_s = self.state.law.mu_static();
         for (i, c) in contacts.iter().enumerate() {
             let mut o = c.output;
