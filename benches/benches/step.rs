@@ -1,10 +1,13 @@
-//! Full-model step time: the paper's 240 m case (`PaperSim`: 78 wagon DOF, 32 modes per
-//! rail field over a 30-bay window, 8 contacts) at its production step h = 1e-4 s.
+//! Full-model step time on the paper's 240 m case, at two resolutions in one run: the
+//! converged default of the built-in scenarios (128 modes per rail field, h = 5e-5 s,
+//! `railslip::scenario::spec::SCENARIO_MODES`/`SCENARIO_STEP_S`) and the 32-mode plant of
+//! the Cortex-M firmware (`PaperSim`, h = 1e-4 s). Both: 78 wagon DOF over a 30-bay
+//! window, 8 contacts.
 //!
-//! Prints ns per step (best of several batches, so the machine's noise shows as spread,
-//! not as bias) and the real-time factor, simulated seconds per wall second, measured in
-//! this run. Issue 4 asks for ≥ 10× on one core of the 2-core machine (design target
-//! 20×); the output says whether each is met and by how much.
+//! Prints ns per step (best and median of several batches, the two sizes' batches
+//! interleaved so the machine's noise falls on both alike) and the real-time factor,
+//! simulated seconds per wall second, of each; and their ratio, which is what this machine
+//! can measure stably. The design target is 20× real time on one core.
 //!
 //! `cargo bench -p railslip-benches --bench step`
 
@@ -12,48 +15,96 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use railslip::contact_table::{Profile, TableOptions, build};
-use railslip_core::sim::{PaperSim, SimParams};
+use railslip::scenario::spec::{SCENARIO_MODES, SCENARIO_STEP_S};
+use railslip_core::contact::table::ContactTable;
+use railslip_core::sim::{PaperSim, SimParams, Simulation};
 
-const BATCH_STEPS: usize = 20_000;
+const BATCH_STEPS: usize = 10_000;
 const BATCHES: usize = 8;
 
+/// A plant stepped in batches: its ns per step of each batch.
+trait Stepper {
+    fn batch(&mut self) -> f64;
+    fn step_s(&self) -> f64;
+}
+
+impl<const M: usize> Stepper for Simulation<M, 29> {
+    fn batch(&mut self) -> f64 {
+        let t0 = Instant::now();
+        for _ in 0..BATCH_STEPS {
+            black_box(self.step().expect("step"));
+        }
+        t0.elapsed().as_nanos() as f64 / BATCH_STEPS as f64
+    }
+    fn step_s(&self) -> f64 {
+        self.params().step_s
+    }
+}
+
+/// A plant at `modes` and `step_s`, warmed up onto the curve, where the contacts work
+/// hardest.
+fn on_the_curve<const M: usize>(table: &ContactTable, step_s: f64) -> Box<Simulation<M, 29>> {
+    let params = SimParams {
+        step_s,
+        ..SimParams::paper_240m()
+    };
+    let mut sim = Box::new(Simulation::<M, 29>::new(params, table).expect("sim"));
+    while sim.output().distance_m < 60.0 {
+        sim.step().expect("step");
+    }
+    sim
+}
+
 fn main() {
+    // NOTE: const generics need a literal; this keeps the literal below the default's.
+    assert_eq!(
+        SCENARIO_MODES, 128,
+        "the default plant below must follow SCENARIO_MODES"
+    );
     let wheel = Profile::wheel("new").expect("wheel");
     let rail = Profile::rail("default").expect("rail");
     let table = build(&wheel, &rail, &TableOptions::default())
         .expect("table")
         .to_core()
         .expect("core table");
-    let params = SimParams::paper_240m();
-    let mut sim = Box::new(PaperSim::new(params, &table).expect("sim"));
-    // Warm-up: onto the curve, where the contacts work hardest.
-    while sim.output().distance_m < 60.0 {
-        sim.step().expect("step");
-    }
-    let mut times_ns = Vec::with_capacity(BATCHES);
+    let paper_step_s = SimParams::paper_240m().step_s;
+    let mut plants: [(&str, Box<dyn Stepper>); 2] = [
+        (
+            "default, 128 modes",
+            on_the_curve::<128>(&table, SCENARIO_STEP_S),
+        ),
+        ("firmware, 32 modes (PaperSim)", {
+            let sim: Box<PaperSim> = on_the_curve::<32>(&table, paper_step_s);
+            sim
+        }),
+    ];
+    let mut times_ns = [Vec::with_capacity(BATCHES), Vec::with_capacity(BATCHES)];
     for _ in 0..BATCHES {
-        let t0 = Instant::now();
-        for _ in 0..BATCH_STEPS {
-            black_box(sim.step().expect("step"));
-        }
-        times_ns.push(t0.elapsed().as_nanos() as f64 / BATCH_STEPS as f64);
-    }
-    times_ns.sort_by(f64::total_cmp);
-    let best = times_ns[0];
-    let median = times_ns[BATCHES / 2];
-    let realtime = params.step_s * 1e9 / median;
-    println!("full step (PaperSim, h = {} s):", params.step_s);
-    println!("  best   {best:10.0} ns/step");
-    println!("  median {median:10.0} ns/step");
-    println!("  real-time factor {realtime:.2}× (simulated s per wall s, median batch)");
-    for (target, what) in [(10.0, "issue-4 minimum"), (20.0, "design target")] {
-        if realtime >= target {
-            println!("  {what} {target}×: met");
-        } else {
-            println!(
-                "  {what} {target}×: MISSED by a factor {:.2}",
-                target / realtime
-            );
+        for (k, (_, p)) in plants.iter_mut().enumerate() {
+            times_ns[k].push(p.batch());
         }
     }
+    let mut realtime = [0.0; 2];
+    for (k, (name, p)) in plants.iter().enumerate() {
+        let t = &mut times_ns[k];
+        t.sort_by(f64::total_cmp);
+        let (best, median) = (t[0], t[BATCHES / 2]);
+        realtime[k] = p.step_s() * 1e9 / median;
+        println!("{name}, h = {} s:", p.step_s());
+        println!("  best   {best:10.0} ns/step");
+        println!("  median {median:10.0} ns/step");
+        println!(
+            "  real-time factor {:.2}× (simulated s per wall s, median batch){}",
+            realtime[k],
+            if realtime[k] >= 20.0 {
+                "; design target 20×: met"
+            } else {
+                "; design target 20×: missed"
+            }
+        );
+    }
+    println!(
+        "the default costs {:.2}× the 32-mode plant per simulated second",
+        realtime[1] / realtime[0]
+    );
 }

@@ -14,6 +14,7 @@ pub mod atomic_write;
 pub mod budget;
 pub mod cli;
 pub mod contact_table;
+pub mod converge;
 pub mod error;
 pub mod hil;
 pub mod parallel;

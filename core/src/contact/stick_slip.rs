@@ -12,21 +12,30 @@
 //! N, and the *stick force* F_stick = Johnson–Vermeulen saturation of F_lin at μs
 //! ([`super::saturation`]), u = |F_lin|/(μs N):
 //!
-//! | state now | F_stick < μs N (u < 3)         | F_stick reaches μs N (u ≥ 3)        |
-//! |-----------|--------------------------------|-------------------------------------|
-//! | Stick     | Stick, force F_stick           | → Slip (StickToSlip), force F_slide |
-//! | Slip      | → Stick (SlipToStick), F_stick | Slip, force F_slide                 |
+//! | state now | u < 3·μk/μs                     | 3·μk/μs ≤ u < 3   | u ≥ 3                    |
+//! |-----------|---------------------------------|-------------------|--------------------------|
+//! | Stick     | Stick, force F_stick            | Stick, F_stick    | → Slip (StickToSlip), F_slide |
+//! | Slip      | → Stick (SlipToStick), F_stick  | Slip, F_slide     | Slip, F_slide            |
 //!
 //! F_slide = (μk N/|F_lin|)·F_lin: magnitude μk N, directed along the linear creep force,
-//! which opposes the slip. Equivalently F_slide = (μk/μs)·F_stick at u ≥ 3.
+//! which opposes the slip.
 //!
-//! - **The paper's hysteresis.** While sliding, the applied force μk N is *below* μs N, yet
-//!   the wheel stays sliding as long as the force computed as for sticking (F_stick, from
-//!   the current creepages) is at μs N. The force drop μs N → μk N is what releases the
-//!   wheelset and rail flexibilities, lets the creepage fall and the wheel re-stick, and
-//!   so drives the cycle. Both switches test the same quantity at the same threshold
-//!   (u = 3), so the state after an update equals "u ≥ 3" of the current creepages; the
-//!   stored state supplies the transition events ([`Transition`]) of `StepOutput`.
+//! - **Onset (the paper).** A sticking contact starts to slide when the creep force
+//!   computed as for sticking reaches μs N (u ≥ 3 at μs): the paper's saturation point.
+//! - **Re-adhesion (physics-data.md §3.3, option (a)).** The paper states only the onset.
+//!   A sliding contact adheres again when the same linear creep force would no longer
+//!   saturate at the friction that now acts, μk: |F_lin| < 3·μk·N, i.e. the creepage has
+//!   fallen below the full-slip creepage of the kinetic coefficient, so an adhesion zone
+//!   reappears at the patch's leading edge. A reversal of the slip passes through
+//!   F_lin = 0 and re-sticks too. The band 3·μk/μs ≤ u < 3 is the hysteresis of the
+//!   static/kinetic drop: a contact inside it keeps the state it had. Testing both switches
+//!   at u = 3 instead makes a contact that hovers at saturation switch on every other
+//!   step, so the count of onsets grows as the step shrinks; with the band, a cycle has
+//!   to carry the creepage across a finite interval, and its count converges with h.
+//! - **The force drop** μs N → μk N at onset is what releases the wheelset and rail
+//!   flexibilities, lets the creepage fall and the wheel re-stick, and so drives the cycle.
+//!   On re-adhesion the force returns to F_stick (JV at μs), between 0.98·μs N and μk N for
+//!   the paper's μk/μs = 0.73.
 //! - **Direction.** Along F_lin rather than exactly against the slip-velocity vector
 //!   (they differ when C11 ≠ C22 or with spin). This is the direction JV saturation keeps,
 //!   so at a switch only the magnitude jumps (μs N ↔ μk N), never the direction.
@@ -254,7 +263,7 @@ pub enum Adhesion {
 pub enum Transition {
     /// The stick force reached μs N: the wheel starts to slide.
     StickToSlip,
-    /// The stick force fell below μs N: the wheel adheres again.
+    /// The linear creep force fell below 3·μk N (module doc): the wheel adheres again.
     SlipToStick,
 }
 
@@ -341,19 +350,22 @@ impl StickSlipState {
             } => {
                 // The creep force computed as for sticking, from the current creepages.
                 let stick = saturate(linear, mu_static, normal_n);
-                match (self.adhesion, stick.saturated) {
-                    // Sticking below μs N stays stuck; sliding with the stick force fallen
-                    // below μs N sticks again.
-                    (Adhesion::Stick | Adhesion::Slip, false) => {
-                        (stick.forces, Adhesion::Stick, mu_static)
+                let slides = match self.adhesion {
+                    // Onset: the stick force reaches μs N.
+                    Adhesion::Stick => stick.saturated,
+                    // Re-adhesion only once the linear force would not saturate at μk.
+                    Adhesion::Slip => {
+                        stick.saturated || saturate(linear, mu_kinetic, normal_n).saturated
                     }
-                    // Sticking and reached μs N: slide. Sliding and still at μs N: keep
-                    // sliding, even though the applied μk N is lower (the paper, §4.3).
-                    (Adhesion::Stick | Adhesion::Slip, true) => (
+                };
+                if slides {
+                    (
                         sliding(linear, mu_kinetic * normal_n),
                         Adhesion::Slip,
                         mu_kinetic,
-                    ),
+                    )
+                } else {
+                    (stick.forces, Adhesion::Stick, mu_static)
                 }
             }
             FrictionLaw::FallingFriction {
@@ -513,22 +525,63 @@ mod tests {
         }
     }
 
-    /// Slip → stick when the stick force falls below μs N; the force is then the JV force.
+    /// Slip → stick once the linear force falls below 3·μk N (u < 3·μk/μs = 2 here); the
+    /// force is then the JV force at μs.
     #[test]
-    fn slip_to_stick_when_stick_force_falls_below() {
-        for u in [2.9999, 2.0, 0.5, 0.0] {
+    fn slip_to_stick_when_linear_force_falls_below_kinetic_saturation() {
+        for u in [1.9999, 1.0, 0.5, 0.0] {
             let mut st = slipping();
             let lin = at_u(u, -0.3);
             let t = st.update(&law(), lin, N, 0.0);
-            assert_eq!(t.adhesion, Adhesion::Stick);
+            assert_eq!(t.adhesion, Adhesion::Stick, "u={u}");
             assert_eq!(t.transition, Some(Transition::SlipToStick));
             assert_eq!(t.forces, saturate(lin, MU_S, N).forces);
             assert_eq!(st.adhesion, Adhesion::Stick);
         }
     }
 
+    /// Inside the band 3·μk/μs ≤ u < 3 each state holds: a sliding contact slides on at
+    /// μk N, a sticking one sticks at the JV force.
+    #[test]
+    fn hysteresis_band_keeps_either_state() {
+        for u in [2.0, 2.5, 2.9999] {
+            let mut sliding = slipping();
+            let t = sliding.update(&law(), at_u(u, 0.4), N, 0.1);
+            assert_eq!((t.adhesion, t.transition), (Adhesion::Slip, None), "u={u}");
+            assert!((t.forces.tangential_n() / (MU_K * N) - 1.0).abs() < 1e-12);
+            let mut sticking = StickSlipState::default();
+            let lin = at_u(u, 0.4);
+            let t = sticking.update(&law(), lin, N, 0.0);
+            assert_eq!((t.adhesion, t.transition), (Adhesion::Stick, None), "u={u}");
+            assert_eq!(t.forces, saturate(lin, MU_S, N).forces);
+        }
+    }
+
+    /// The count of onsets does not depend on how finely a cycle is sampled: a creepage
+    /// oscillating from u = 1 to u = 4 and back gives one onset per cycle at any sampling,
+    /// even with a small superposed ripple around u = 3 that the single-threshold rule
+    /// would count on every crossing.
+    #[test]
+    fn onsets_per_cycle_independent_of_sampling() {
+        for samples_per_cycle in [40, 400, 4000] {
+            let mut st = StickSlipState::default();
+            let mut onsets = 0;
+            let cycles = 5;
+            for i in 0..cycles * samples_per_cycle {
+                let phase = 2.0 * core::f64::consts::PI * i as f64 / samples_per_cycle as f64;
+                let ripple = 0.05 * libm::sin(37.0 * phase);
+                let u = 2.5 - 1.5 * libm::cos(phase) + ripple;
+                let t = st.update(&law(), at_u(u, 0.1), N, 0.0);
+                if t.transition == Some(Transition::StickToSlip) {
+                    onsets += 1;
+                }
+            }
+            assert_eq!(onsets, cycles, "{samples_per_cycle} samples per cycle");
+        }
+    }
+
     /// A full cycle (u ramps 0 → 4 → 0): exactly one StickToSlip at the first u ≥ 3 and one
-    /// SlipToStick at the first u < 3 after it; the force drops from just below μs N to
+    /// SlipToStick at the first u < 3·μk/μs = 2 after it; the force drops from just below μs N to
     /// μk N at the switch and jumps back to the JV value on re-sticking.
     #[test]
     fn full_cycle_has_two_transitions() {
@@ -551,7 +604,7 @@ mod tests {
         assert!((after / (MU_K * N) - 1.0).abs() < 1e-12);
         let (_, u_down, tr, before, after) = events[1];
         assert_eq!(tr, Transition::SlipToStick);
-        assert!((2.98..=3.0).contains(&u_down), "u_down={u_down}");
+        assert!((1.98..=2.0).contains(&u_down), "u_down={u_down}");
         assert!((before / (MU_K * N) - 1.0).abs() < 1e-12 && after > before);
     }
 

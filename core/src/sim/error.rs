@@ -6,10 +6,11 @@
 
 use core::fmt;
 
+use super::stability::ExplicitTerm;
 use crate::ParamError;
 use crate::contact::table::TableError;
 use crate::track::TrackError;
-use crate::wagon::dof::WheelId;
+use crate::wagon::dof::{DofIndex, WheelId};
 use crate::wagon::statics::StaticsError;
 
 /// Why a configuration was rejected by `Simulation::new`.
@@ -38,15 +39,33 @@ pub enum ConfigError {
         /// The length the wagon's contacts and the margins need, m.
         required_m: f64,
     },
-    /// The step is too large for the explicitly treated stiffnesses: h·ω_max ≥ the stated
-    /// limit for the stiffest wagon or contact element.
+    /// The step is too large for an explicitly treated force (`stability` module): its
+    /// stability ratio ρ reaches the term's limit.
     StepTooLarge {
         /// The step, s.
         step_s: f64,
-        /// The largest h·ω found (dimensionless).
-        h_omega: f64,
-        /// The stability limit used (dimensionless).
+        /// The term that fails.
+        term: ExplicitTerm,
+        /// The DOF it fails on, if a wagon DOF.
+        dof: Option<DofIndex>,
+        /// ρ found (dimensionless).
+        ratio: f64,
+        /// The term's limit on ρ (dimensionless).
         limit: f64,
+        /// The largest step the term accepts, s.
+        largest_step_s: f64,
+    },
+    /// The speed is too low for the step: the creep damping G·a·b·C/V of the wheel–rail
+    /// contacts, explicit in the wagon's step, grows as 1/V.
+    SpeedTooLow {
+        /// The speed, m/s.
+        speed_mps: f64,
+        /// The step, s.
+        step_s: f64,
+        /// The lowest speed this step holds, m/s.
+        lowest_mps: f64,
+        /// The largest step this speed holds, s.
+        largest_step_s: f64,
     },
 }
 
@@ -75,13 +94,36 @@ impl fmt::Display for ConfigError {
             ),
             Self::StepTooLarge {
                 step_s,
-                h_omega,
+                term,
+                dof,
+                ratio,
                 limit,
+                largest_step_s,
+            } => {
+                write!(
+                    f,
+                    "step_s = {step_s:e} is above the stability limit of the {}",
+                    term.name()
+                )?;
+                if let Some(d) = dof {
+                    write!(f, " (on {})", d.name())?;
+                }
+                write!(
+                    f,
+                    ": ratio {ratio:.3} ≥ {limit}; use step_s ≤ {largest_step_s:.3e}"
+                )
+            }
+            Self::SpeedTooLow {
+                speed_mps,
+                step_s,
+                lowest_mps,
+                largest_step_s,
             } => write!(
                 f,
-                "step_s = {step_s:e} is above the stability limit: h·ω = {h_omega:.3} ≥ {limit}; \
-                 use step_s < {:.3e}",
-                step_s * limit / h_omega
+                "speed {speed_mps:.4e} m/s is too low for step_s = {step_s:e}: the explicit creep \
+                 damping G·a·b·C/V needs a speed ≥ {lowest_mps:.3e} m/s ({:.3} km/h) at this \
+                 step, or step_s ≤ {largest_step_s:.3e} at this speed",
+                lowest_mps * 3.6
             ),
         }
     }

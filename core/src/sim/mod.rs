@@ -33,8 +33,9 @@
 //! right-hand side (physics-data.md §6; an assumption, since the original could not be
 //! read). The wagon's mass matrix is diagonal, so its solve is a division; the rails'
 //! beam stiffness stays implicit per mode (`crate::track`). The explicit terms make the
-//! scheme conditionally stable: `new()` checks h·ω of the stiffest explicit element
-//! against [`EXPLICIT_LIMIT`]. The cost per step is the same every step (the rare window
+//! scheme conditionally stable: `new()` checks every explicit term against the step
+//! (`stability.rs`): the wagon's elements, the creep damping, which grows as 1/V and so
+//! sets the lowest speed, and the Hertz contact against the rail's modal mass. The cost per step is the same every step (the rare window
 //! jump aside) and no iteration has a variable count.
 //!
 //! ## Static equilibrium
@@ -56,6 +57,7 @@ mod output;
 mod params;
 #[cfg(feature = "serde")]
 pub mod snapshot;
+mod stability;
 mod state;
 mod step;
 mod wheel_contact;
@@ -69,6 +71,7 @@ pub use self::output::{StepOutput, WHEELS, WheelOutput};
 pub use self::params::{DEFAULT_STEP_S, SPEED_RANGE_MPS, STEP_RANGE_S, SimParams};
 #[cfg(feature = "serde")]
 pub use self::snapshot::SnapshotError;
+pub use self::stability::{ExplicitTerm, RATIO_LIMIT, TermRatio};
 pub use self::state::State;
 pub use self::step::MAX_PENETRATION_M;
 pub use self::wheel_contact::{ContactConditions, StaticContact};
@@ -81,14 +84,16 @@ use crate::wagon::assembly::ElementState;
 use crate::wagon::body_loads::mass_diagonal;
 use crate::wagon::dof::{DofIndex, WAGON_DOF};
 
-/// Stability limit on h·ω for the explicitly treated elements (dimensionless). The
-/// explicit-predictor Newmark scheme is stable below 2 for an undamped oscillator; 1.0
-/// leaves room for the damping and for the stiffening of Hertz contact under dynamic
-/// load (k ∝ N^{1/3}).
-pub const EXPLICIT_LIMIT: f64 = 1.0;
+/// The largest ρ = (h·ω)²/4 accepted for a wheel's Hertz contact against the rail's modal
+/// mass (dimensionless): h·ω < 1, half the undamped bound h·ω < 2, which leaves room for
+/// the stiffening of Hertz contact under dynamic load (k ∝ N^{1/3}).
+pub const HERTZ_ON_RAIL_LIMIT: f64 = 0.25;
 
-/// The shipped production size: 32 modes per field over a 30-bay (20.55 m) window, which
-/// holds the wagon's 11.7 m of wheelsets with the margins the window needs.
+/// The microcontroller size: 32 modes per field over a 30-bay (20.55 m) window, which holds
+/// the wagon's 11.7 m of wheelsets with the margins the window needs; it is the Cortex-M
+/// firmware's plant and runs the paper case at h = 1e-4 s. It keeps only 6 % of the
+/// sleeper support's stiffness variation under a wheel; the host's scenarios run 128 modes
+/// (README, "Resolution and convergence").
 pub type PaperSim = Simulation<32, 29>;
 
 /// The coupled wagon–track simulation. See the [module docs](self) for the step.
@@ -259,30 +264,73 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
         h.finish()
     }
 
+    /// Every explicit term against the step (`stability` module): the wagon's elements and
+    /// contacts, and the Hertz contact against the rail's modal mass.
     fn check_stability(&self) -> Result<(), ConfigError> {
         let h = self.params.step_s;
-        // The stiffest explicit coupling: a wheel's Hertz contact against the rail's
-        // effective modal mass at a point, ρA·L_w/MODES (the mass one mode's half-wave
-        // carries), in series with the wheelset's half mass.
-        let rail = &self.params.track.rail;
-        let window_m = self.track.window_length_m();
-        let rail_mass_kg = rail.density_kg_m3 * rail.area_m2 * window_m / MODES as f64;
-        // Twice the static load: the dynamic peaks of the paper's curves (flange contact on
-        // the 240 m curve) stay below it.
-        let peak_load_n = 2.0 * self.static_load_n.iter().fold(0.0_f64, |m, &x| m.max(x));
-        let k = self.laws.at(Side::Left, crate::contact::table::CENTRE, 0.0)[0];
-        let g = k.approach_m_per_n23;
-        let stiffness = 1.5 * libm::cbrt(peak_load_n) / g;
-        let omega = libm::sqrt(stiffness / rail_mass_kg);
-        let h_omega = h * omega;
-        if h_omega >= EXPLICIT_LIMIT {
+        let rail = self.hertz_on_rail_ratio();
+        if rail.ratio.is_nan() || rail.ratio >= HERTZ_ON_RAIL_LIMIT {
             return Err(ConfigError::StepTooLarge {
                 step_s: h,
-                h_omega,
-                limit: EXPLICIT_LIMIT,
+                term: rail.term,
+                dof: None,
+                ratio: rail.ratio,
+                limit: HERTZ_ON_RAIL_LIMIT,
+                largest_step_s: rail.largest_step_s(h, HERTZ_ON_RAIL_LIMIT),
+            });
+        }
+        let [elements, creep] = self.explicit_ratios();
+        if elements.ratio.is_nan() || elements.ratio >= RATIO_LIMIT {
+            return Err(ConfigError::StepTooLarge {
+                step_s: h,
+                term: elements.term,
+                dof: elements.dof,
+                ratio: elements.ratio,
+                limit: RATIO_LIMIT,
+                largest_step_s: elements.largest_step_s(h, RATIO_LIMIT),
+            });
+        }
+        if creep.ratio.is_nan() || creep.ratio >= RATIO_LIMIT {
+            // The damping part scales as h/V, the stiffness part as h²: the lowest speed
+            // is where the damping part fits beside the stiffness part.
+            let damping = creep.ratio - creep.stiffness_part;
+            let room = RATIO_LIMIT - creep.stiffness_part;
+            let speed = self.state.speed_mps;
+            let lowest_mps = if room > 0.0 && damping > 0.0 {
+                speed * damping / room
+            } else {
+                f64::INFINITY
+            };
+            return Err(ConfigError::SpeedTooLow {
+                speed_mps: speed,
+                step_s: h,
+                lowest_mps,
+                largest_step_s: creep.largest_step_s(h, RATIO_LIMIT),
             });
         }
         Ok(())
+    }
+
+    /// ρ of a wheel's Hertz contact against the rail's effective modal mass at a point,
+    /// ρA·L_w/MODES (the mass one mode's half-wave carries), at twice the largest static
+    /// wheel load (the dynamic peaks of the paper's curves, flange contact on the 240 m
+    /// curve, stay below it): ρ = (h·ω)²/4.
+    fn hertz_on_rail_ratio(&self) -> TermRatio {
+        let h = self.params.step_s;
+        let rail = &self.params.track.rail;
+        let window_m = self.track.window_length_m();
+        let rail_mass_kg = rail.density_kg_m3 * rail.area_m2 * window_m / MODES as f64;
+        let peak_load_n = 2.0 * self.static_load_n.iter().fold(0.0_f64, |m, &x| m.max(x));
+        let k = self.laws.at(Side::Left, crate::contact::table::CENTRE, 0.0)[0];
+        let stiffness = 1.5 * libm::cbrt(peak_load_n) / k.approach_m_per_n23;
+        let h_omega = h * libm::sqrt(stiffness / rail_mass_kg);
+        let ratio = 0.25 * h_omega * h_omega;
+        TermRatio {
+            term: ExplicitTerm::HertzOnRail,
+            ratio,
+            stiffness_part: ratio,
+            dof: None,
+        }
     }
 }
 

@@ -16,13 +16,11 @@ use crate::track::TrackParams;
 /// halving it changes the results that matter by less than the stated tolerances.
 pub const DEFAULT_STEP_S: f64 = 1e-4;
 
-/// Valid running speeds, m/s: (0, 50].
-pub const SPEED_RANGE_MPS: ValidRange = ValidRange {
-    min: 0.0,
-    max: 50.0,
-    min_inclusive: false,
-    max_inclusive: true,
-};
+/// Valid running speeds, m/s: [1e-5, 50]. Below 0.01 mm/s the creepages' 1/V leaves the
+/// range where the stability check's derivatives mean anything; the check itself
+/// (`stability.rs`) then sets the lowest speed a step holds, 5.7 m/s at the scenarios'
+/// default 5e-5 s.
+pub const SPEED_RANGE_MPS: ValidRange = ValidRange::closed(1e-5, 50.0);
 
 /// Valid time steps, s: [1e-6, 5e-4]. Above 5e-4 the explicit contact terms lose
 /// stability (h·ω → 2) for any realistic rail; below 1e-6 a run is pointlessly slow.

@@ -4,5 +4,5 @@
 mod spectrum;
 
 pub use self::spectrum::{
-    DOMINANCE_THRESHOLD, Spectrum, dominant_frequency_hz, spectrum, wavelength_m,
+    DOMINANCE_THRESHOLD, Spectrum, amplitude_at, dominant_frequency_hz, spectrum, wavelength_m,
 };

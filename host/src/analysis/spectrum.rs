@@ -103,6 +103,28 @@ pub fn dominant_frequency_hz(
     Some((k as f64 + shift) * bin_hz)
 }
 
+/// The amplitude of `samples` (taken at `sample_hz`) at exactly `frequency_hz`, in the
+/// signal's unit: one DFT term of the detrended, Hann-windowed series, scaled as
+/// [`spectrum`] scales its bins (2|X|/Σw), so a sinusoid of amplitude A at that frequency
+/// gives A. 0 for fewer than 4 samples or a frequency outside (0, Nyquist).
+pub fn amplitude_at(samples: &[f64], sample_hz: f64, frequency_hz: f64) -> f64 {
+    let n = samples.len();
+    if n < 4 || !(frequency_hz > 0.0 && frequency_hz < 0.5 * sample_hz) {
+        return 0.0;
+    }
+    let detrended = detrend(samples);
+    let (mut re, mut im, mut window_sum) = (0.0, 0.0, 0.0);
+    let step = 2.0 * PI * frequency_hz / sample_hz;
+    for (i, x) in detrended.iter().enumerate() {
+        let w = 0.5 - 0.5 * (2.0 * PI * i as f64 / (n - 1) as f64).cos();
+        let (s, c) = (step * i as f64).sin_cos();
+        re += w * x * c;
+        im -= w * x * s;
+        window_sum += w;
+    }
+    2.0 * (re * re + im * im).sqrt() / window_sum
+}
+
 /// Corrugation wavelength λ = V / f, m, for speed `speed_mps` and frequency `frequency_hz`.
 pub fn wavelength_m(speed_mps: f64, frequency_hz: f64) -> f64 {
     speed_mps / frequency_hz
@@ -149,6 +171,23 @@ mod tests {
         let s = spectrum(&x, 1000.0);
         let peak = s.amplitude.iter().copied().fold(0.0, f64::max);
         assert!((peak / 0.05 - 1.0).abs() < 0.01, "{peak}");
+    }
+
+    /// Two tones on a trend: each amplitude comes back within 1 % at its own frequency,
+    /// and a frequency between them reads (almost) nothing.
+    #[test]
+    fn amplitude_at_a_frequency() {
+        let x = sampled(2000.0, 5.0, |t| {
+            0.3 - 0.01 * t
+                + 0.04 * (2.0 * PI * 20.28 * t).sin()
+                + 0.01 * (2.0 * PI * 40.56 * t).cos()
+        });
+        let a1 = amplitude_at(&x, 2000.0, 20.28);
+        let a2 = amplitude_at(&x, 2000.0, 40.56);
+        assert!((a1 / 0.04 - 1.0).abs() < 0.01, "{a1}");
+        assert!((a2 / 0.01 - 1.0).abs() < 0.01, "{a2}");
+        assert!(amplitude_at(&x, 2000.0, 30.0) < 1e-4);
+        assert_eq!(amplitude_at(&x, 2000.0, 1500.0), 0.0);
     }
 
     /// The higher of two tones wins, and a band excluding it finds the other.

@@ -7,6 +7,7 @@ mod budget;
 pub mod can;
 mod contact;
 mod contact_table;
+mod converge;
 pub mod hil;
 mod output;
 mod report;
@@ -57,6 +58,9 @@ pub enum Command {
     Run(run::RunArgs),
     /// A parametric sweep over a base scenario (parallel, shardable, resumable).
     Sweep(sweep::SweepArgs),
+    /// The convergence study of a scenario over modes × time steps: every per-wheel
+    /// quantity against its refinements, and the smallest converged resolution.
+    Converge(converge::ConvergeArgs),
     /// Run every paper scenario and write the findings against the paper's (Markdown).
     Report(report::ReportArgs),
     /// Print the DBC of the CAN protocol (the file can/railslip.dbc).
@@ -88,6 +92,7 @@ pub fn run(cli: Cli) -> Result<(), HostError> {
         Command::Scenarios(args) => scenarios::run(&args, cli.json),
         Command::Run(args) => run::run(&args, cli.json),
         Command::Sweep(args) => sweep::run(&args, cli.json),
+        Command::Converge(args) => converge::run(&args, cli.json),
         Command::Report(args) => report::run(&args, cli.json),
         Command::Dbc => can::dbc(),
         Command::Busload(args) => output::emit(&can::busload(&args)?, cli.json),

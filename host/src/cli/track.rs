@@ -31,7 +31,8 @@ pub struct SizeArgs {
     /// Modes per field, n_m: 16, 32, 64, 128 or 256.
     #[arg(long, default_value_t = DEFAULT_MODES)]
     pub modes: usize,
-    /// Window length in sleeper bays: 8, 16, 32, 64, 128 or 256, at most --modes.
+    /// Window length in sleeper bays: 8, 16, 30 (the simulation's), 32, 64, 128 or 256, at
+    /// most --modes.
     #[arg(long = "window-bays", default_value_t = DEFAULT_BAYS)]
     pub window_bays: usize,
 }

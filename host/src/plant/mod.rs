@@ -10,8 +10,9 @@ use railslip_core::sim::{
 /// Mode counts per rail field the host builds (each is one monomorphised [`Simulation`]).
 /// The window has 30 bays (29 sleepers) in every size, and needs at least as many modes
 /// as bays, so 32 is the smallest. More modes reach higher frequencies and need a smaller
-/// step: at 64 and 128 the default 1e-4 s is refused with the largest stable `step_s`.
-pub const MODE_COUNTS: [usize; 3] = [32, 64, 128];
+/// step: the Hertz contact on the rail's modal mass allows 1e-4 s up to 64 modes, 7.1e-5 s
+/// at 128 and 5.0e-5 s at 256; a larger step is refused with the largest stable `step_s`.
+pub const MODE_COUNTS: [usize; 4] = [32, 64, 128, 256];
 
 /// A running simulation, whatever its size.
 pub trait Plant: Send {
@@ -114,6 +115,7 @@ pub fn build(
         32 => boxed::<32>(params, table),
         64 => boxed::<64>(params, table),
         128 => boxed::<128>(params, table),
+        256 => boxed::<256>(params, table),
         _ => return None,
     })
 }

@@ -122,7 +122,13 @@ pub fn simulate(
     let high_first = usize::from(!left_is_high(&p));
     for ws in 0..4 {
         for i in [2 * ws + high_first, 2 * ws + 1 - high_first] {
-            let row = stats[i].summary((ws + 1) as u8, rail_of(&p, i), analysis_hz, out.speed_mps);
+            let row = stats[i].summary(
+                (ws + 1) as u8,
+                rail_of(&p, i),
+                analysis_hz,
+                out.speed_mps,
+                out.speed_mps / p.track.sleeper_spacing_m,
+            );
             wheels.push(row);
         }
     }

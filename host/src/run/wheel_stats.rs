@@ -6,7 +6,7 @@ use railslip_core::contact::stick_slip::Adhesion;
 use railslip_core::sim::WheelOutput;
 use serde::Serialize;
 
-use crate::analysis::{DOMINANCE_THRESHOLD, dominant_frequency_hz, wavelength_m};
+use crate::analysis::{DOMINANCE_THRESHOLD, amplitude_at, dominant_frequency_hz, wavelength_m};
 
 /// Band searched for the dominant oscillation, Hz: above the car-body modes and the
 /// transitions' slow drift, below the rails' pinned-pinned resonances.
@@ -24,6 +24,8 @@ pub struct WheelStats {
     last_slip_m: Option<f64>,
     was_slipping: bool,
     seen: bool,
+    /// Distance run on the curve, m.
+    curve_m: f64,
     /// Block means of the creep force factor while the wheel is on the arc.
     arc_cff: Vec<f64>,
     block_sum: f64,
@@ -43,6 +45,13 @@ pub struct WheelSummary {
     pub slip_events: u32,
     /// Distance run while slipping on the curve, m.
     pub slip_distance_m: f64,
+    /// Stick→slip transitions per metre run on the curve, 1/m.
+    #[serde(default)]
+    pub onsets_per_m: f64,
+    /// Amplitude of the creep force factor on the arc at 1, 2 and 3 times the sleeper
+    /// passing frequency (dimensionless, single-sided: a sinusoid of amplitude A gives A).
+    #[serde(default)]
+    pub sleeper_harmonics: [f64; 3],
     /// Dominant frequency of the creep force factor on the arc, Hz (null: no oscillation
     /// above the threshold).
     pub dominant_hz: Option<f64>,
@@ -72,6 +81,7 @@ impl WheelStats {
             self.was_slipping = matches!(w.adhesion, Adhesion::Slip);
             return;
         }
+        self.curve_m += ds_m;
         let slipping = matches!(w.adhesion, Adhesion::Slip);
         if slipping {
             if !self.was_slipping {
@@ -108,13 +118,15 @@ impl WheelStats {
         &self.arc_cff
     }
 
-    /// The summary row; `sample_hz` is the arc series' rate, `speed_mps` the speed.
+    /// The summary row; `sample_hz` is the arc series' rate, `speed_mps` the speed,
+    /// `sleeper_hz` the sleeper passing frequency.
     pub fn summary(
         &self,
         wheelset: u8,
         side: &str,
         sample_hz: f64,
         speed_mps: f64,
+        sleeper_hz: f64,
     ) -> WheelSummary {
         let (lo, hi) = DOMINANT_BAND_HZ;
         let dominant = dominant_frequency_hz(&self.arc_cff, sample_hz, lo, hi, DOMINANCE_THRESHOLD);
@@ -124,6 +136,13 @@ impl WheelStats {
             stick_slip: self.slip_events > 0,
             slip_events: self.slip_events,
             slip_distance_m: self.slip_distance_m,
+            onsets_per_m: if self.curve_m > 0.0 {
+                f64::from(self.slip_events) / self.curve_m
+            } else {
+                0.0
+            },
+            sleeper_harmonics: [1.0, 2.0, 3.0]
+                .map(|k| amplitude_at(&self.arc_cff, sample_hz, k * sleeper_hz)),
             dominant_hz: dominant,
             wavelength_m: dominant.map(|f| wavelength_m(speed_mps, f)),
             max_creep_force_factor: self.max_creep_force_factor,
@@ -194,7 +213,7 @@ mod tests {
                 true,
             );
         }
-        let r = s.summary(1, "high", 1000.0, 13.9);
+        let r = s.summary(1, "high", 1000.0, 13.9, 20.0);
         assert_eq!(r.slip_events, 2);
         assert!((r.slip_distance_m - 0.3).abs() < 1e-12);
         assert_eq!((r.first_slip_m, r.last_slip_m), (Some(1.0), Some(4.0)));
@@ -208,7 +227,7 @@ mod tests {
         let mut s = WheelStats::default();
         s.observe(&wheel(true, 0.3, 0.3), -0.1, 0.1, false);
         s.observe(&wheel(true, 0.3, 0.3), 0.0, 0.1, true);
-        assert_eq!(s.summary(1, "low", 1000.0, 13.9).slip_events, 0);
+        assert_eq!(s.summary(1, "low", 1000.0, 13.9, 20.0).slip_events, 0);
     }
 
     #[test]
@@ -234,7 +253,7 @@ mod tests {
                 5,
             );
         }
-        let r = s.summary(1, "high", 2000.0, 13.9);
+        let r = s.summary(1, "high", 2000.0, 13.9, 20.0);
         let f = r.dominant_hz.unwrap();
         assert!((f - 23.5).abs() < 0.2, "{f}");
         assert!((r.wavelength_m.unwrap() - 13.9 / f).abs() < 1e-12);

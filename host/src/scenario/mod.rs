@@ -351,6 +351,7 @@ impl Scenario {
     fn config_error(&self, e: &ConfigError) -> ScenarioError {
         match e {
             ConfigError::StepTooLarge { .. } => self.error_at("step_s", e.to_string()),
+            ConfigError::SpeedTooLow { .. } => self.error_at("speed_kmh", e.to_string()),
             ConfigError::Param(p) => self.error_at(core_name_to_key(p.name), e.to_string()),
             _ => ScenarioError::whole(&self.origin, e.to_string()),
         }

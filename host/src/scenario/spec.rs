@@ -5,7 +5,7 @@
 use railslip_core::alignment::{CurveDirection, CurveParams};
 use railslip_core::contact::stick_slip::FrictionLaw;
 use railslip_core::params::WagonParams;
-use railslip_core::sim::{DEFAULT_STEP_S, STEP_RANGE_S, SimParams};
+use railslip_core::sim::{STEP_RANGE_S, SimParams};
 
 use crate::plant::MODE_COUNTS;
 
@@ -53,6 +53,16 @@ pub struct Spec {
     pub load: Load,
 }
 
+/// Modes per rail field of every built-in scenario: the resolution `railslip converge`
+/// found closest to converged on paper-240m and paper-420m (README, "Resolution and
+/// convergence"). 32 modes over the 30-bay window keep only 6 % of the sleeper support's
+/// stiffness variation under a wheel; 128 keep 94 % (against 256).
+pub const SCENARIO_MODES: usize = 128;
+
+/// Time step of every built-in scenario, s: within the Hertz contact's explicit limit at
+/// [`SCENARIO_MODES`] (7.1e-5 s), at a whole number of steps per 2 kHz analysis sample.
+pub const SCENARIO_STEP_S: f64 = 5e-5;
+
 impl Spec {
     /// The paper's 240 m case (§3).
     pub fn paper_240m() -> Self {
@@ -70,8 +80,8 @@ impl Spec {
             mu_k: 0.22,
             wheel_profile: "new".into(),
             rail_profile: "default".into(),
-            step_s: DEFAULT_STEP_S,
-            modes: 32,
+            step_s: SCENARIO_STEP_S,
+            modes: SCENARIO_MODES,
             load: Load::Loaded,
         }
     }
@@ -146,10 +156,10 @@ const fn num(name: &'static str, min: f64, min_open: bool, max: f64, doc: &'stat
 pub const KEYS: [Key; 15] = [
     num(
         "speed_kmh",
-        0.0,
-        true,
+        3.6e-5,
+        false,
         180.0,
-        "running speed, km/h, in (0, 180]",
+        "running speed, km/h, in [3.6e-5, 180] (and above the lowest speed the step holds)",
     ),
     num("radius_m", 0.0, true, 1e5, "arc radius, m, > 0"),
     num(
@@ -220,7 +230,7 @@ pub const KEYS: [Key; 15] = [
     Key {
         name: "modes",
         kind: Kind::Modes,
-        doc: "Fourier modes per rail field: 32, 64 or 128 (64 and 128 need a smaller step_s)",
+        doc: "Fourier modes per rail field: 32, 64, 128 or 256 (more modes need a smaller step_s)",
     },
     Key {
         name: "load",
@@ -405,8 +415,12 @@ mod tests {
     }
 
     #[test]
-    fn the_paper_spec_gives_the_paper_params() {
+    fn the_paper_spec_gives_the_paper_params_at_the_scenario_step() {
         let p = Spec::paper_240m().sim_params();
-        assert_eq!(p, SimParams::paper_240m());
+        let paper = SimParams {
+            step_s: SCENARIO_STEP_S,
+            ..SimParams::paper_240m()
+        };
+        assert_eq!(p, paper);
     }
 }
