@@ -90,18 +90,114 @@ impl fmt::Display for ValidRange {
     }
 }
 
-/// Prints infinities as `inf`/`-inf` and everything else with `{}`.
+/// Prints a bound: infinities as `inf`/`-inf`, everything else in [`Short`] form.
 struct Bound(f64);
 
 impl fmt::Display for Bound {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.0 == f64::INFINITY {
-            f.write_str("inf")
-        } else if self.0 == f64::NEG_INFINITY {
-            f.write_str("-inf")
-        } else {
-            write!(f, "{}", self.0)
+        Short(self.0).fmt(f)
+    }
+}
+
+/// A number in the short form every message uses: the fewest significant digits (up to six)
+/// that read back to the same value, otherwise four; positional from 0.001 to below 10⁶
+/// and in exponent form outside it; `inf`, `-inf`, `NaN`.
+///
+/// So a value a user wrote prints as written (`1e300`, `0.00050001`, `240`) and a derived
+/// one stays short (`16.68`, `3.142`): a message line never runs to hundreds of digits.
+///
+/// ```
+/// use railslip_core::Short;
+/// assert_eq!(Short(1e300).to_string(), "1e300");
+/// assert_eq!(Short(16.676_28).to_string(), "16.68");
+/// assert_eq!(Short(core::f64::consts::PI).to_string(), "3.142");
+/// assert_eq!(Short(50.0).to_string(), "50");
+/// assert_eq!(Short(1e-4).to_string(), "1e-4");
+/// assert_eq!(Short(-0.25).to_string(), "-0.25");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Short(pub f64);
+
+/// Significant digits of a number that reads back exactly, at most.
+const EXACT_DIGITS: usize = 6;
+/// Significant digits of a number that does not.
+const ROUNDED_DIGITS: usize = 4;
+
+impl fmt::Display for Short {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let x = self.0;
+        if x.is_nan() {
+            return f.write_str("NaN");
         }
+        if x.is_infinite() {
+            return f.write_str(if x > 0.0 { "inf" } else { "-inf" });
+        }
+        if x == 0.0 {
+            return f.write_str("0");
+        }
+        let digits = (1..=EXACT_DIGITS)
+            .find(|&d| {
+                let mut b = Buf::new();
+                write_sci(&mut b, x, d).is_ok() && b.as_str().parse::<f64>() == Ok(x)
+            })
+            .unwrap_or(ROUNDED_DIGITS);
+        let mut sci = Buf::new();
+        write_sci(&mut sci, x, digits)?;
+        let (mantissa, exponent) = sci.as_str().split_once('e').unwrap_or((sci.as_str(), "0"));
+        let exponent: i32 = exponent.parse().unwrap_or(0);
+        if (-3..6).contains(&exponent) {
+            let rounded: f64 = sci.as_str().parse().unwrap_or(x);
+            let decimals = (digits as i32 - 1 - exponent).max(0) as usize;
+            let mut b = Buf::new();
+            fmt::write(&mut b, format_args!("{rounded:.decimals$}"))?;
+            f.write_str(trim_zeros(b.as_str()))
+        } else {
+            write!(f, "{}e{exponent}", trim_zeros(mantissa))
+        }
+    }
+}
+
+fn write_sci(b: &mut Buf, x: f64, digits: usize) -> fmt::Result {
+    let decimals = digits.saturating_sub(1);
+    fmt::write(b, format_args!("{x:.decimals$e}"))
+}
+
+/// `1.500` → `1.5`, `2.000` → `2`; text without a decimal point is returned as it is.
+fn trim_zeros(s: &str) -> &str {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        s
+    }
+}
+
+/// A small stack buffer for formatting without an allocator (a number's text is under 32
+/// bytes; longer writes fail rather than truncate).
+struct Buf {
+    bytes: [u8; 32],
+    len: usize,
+}
+
+impl Buf {
+    const fn new() -> Self {
+        Self {
+            bytes: [0; 32],
+            len: 0,
+        }
+    }
+
+    fn as_str(&self) -> &str {
+        core::str::from_utf8(&self.bytes[..self.len]).unwrap_or("")
+    }
+}
+
+impl fmt::Write for Buf {
+    fn write_str(&mut self, s: &str) -> fmt::Result {
+        let end = self.len + s.len();
+        let dst = self.bytes.get_mut(self.len..end).ok_or(fmt::Error)?;
+        dst.copy_from_slice(s.as_bytes());
+        self.len = end;
+        Ok(())
     }
 }
 
@@ -154,7 +250,7 @@ impl fmt::Display for ParamError {
                 f,
                 "{} = {} is outside {}",
                 self.name,
-                Bound(self.value),
+                Short(self.value),
                 self.valid
             )
         }
@@ -178,6 +274,35 @@ mod tests {
         );
         let e = ParamError::check("nu", 0.5, ValidRange::closed_open(0.0, 0.5)).unwrap_err();
         assert_eq!(e.to_string(), "nu = 0.5 is outside [0, 0.5)");
+    }
+
+    #[test]
+    fn short_numbers_are_short_and_exact_when_they_can_be() {
+        for (x, text) in [
+            (1e300, "1e300"),
+            (-1e300, "-1e300"),
+            (16.676_280_5, "16.68"),
+            (0.000_500_01, "5.0001e-4"),
+            (0.001, "0.001"),
+            (240.0, "240"),
+            (999_999.0, "999999"),
+            (1e6, "1e6"),
+            (123_456.7, "123500"),
+            (9_223_372_036_854_775_807.0, "9.223e18"),
+            (5e-324, "5e-324"),
+            (-0.0, "0"),
+            (f64::NEG_INFINITY, "-inf"),
+            (f64::NAN, "NaN"),
+        ] {
+            assert_eq!(Short(x).to_string(), text, "{x:e}");
+        }
+        let e = ParamError::check(
+            "a.b_m",
+            50.0,
+            ValidRange::closed(0.0, core::f64::consts::PI),
+        )
+        .unwrap_err();
+        assert_eq!(e.to_string(), "a.b_m = 50 is outside [0, 3.142]");
     }
 
     #[test]

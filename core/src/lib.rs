@@ -59,4 +59,4 @@ pub mod sim;
 pub mod track;
 pub mod wagon;
 
-pub use error::{ParamError, ValidRange};
+pub use error::{ParamError, Short, ValidRange};

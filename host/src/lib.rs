@@ -22,6 +22,7 @@ pub mod plots;
 pub mod report;
 pub mod run;
 pub mod scenario;
+pub mod show;
 pub mod snapshot_file;
 pub mod sweep;
 pub mod track_analysis;

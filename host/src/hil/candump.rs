@@ -16,6 +16,7 @@ use serde::Serialize;
 
 use super::HilError;
 use super::record::line;
+use crate::show::excerpt;
 
 /// One record of a log.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,11 +63,14 @@ fn timestamp(ts: &str) -> Result<u64, String> {
     let inner = ts
         .strip_prefix('(')
         .and_then(|t| t.strip_suffix(')'))
-        .ok_or_else(|| format!("timestamp `{ts}` is not `(<sec>.<usec>)`"))?;
+        .ok_or_else(|| format!("timestamp `{}` is not `(<sec>.<usec>)`", excerpt(ts)))?;
     let (sec, frac) = inner
         .split_once('.')
-        .ok_or_else(|| format!("timestamp `{ts}` has no fraction"))?;
-    let bad = || format!("timestamp `{ts}` is not a number");
+        .ok_or_else(|| format!("timestamp `{}` has no fraction", excerpt(ts)))?;
+    let bad = || format!("timestamp `{}` is not a number", excerpt(ts));
+    if sec.is_empty() || !sec.bytes().all(|b| b.is_ascii_digit()) {
+        return Err(bad());
+    }
     let sec: u64 = sec.parse().map_err(|_| bad())?;
     if frac.is_empty() || frac.len() > 9 || !frac.bytes().all(|b| b.is_ascii_digit()) {
         return Err(bad());
@@ -74,30 +78,44 @@ fn timestamp(ts: &str) -> Result<u64, String> {
     // Any number of fractional digits, scaled to µs (candump writes exactly 6).
     let padded = format!("{frac:0<9}");
     let ns: u64 = padded.parse().map_err(|_| bad())?;
-    Ok(sec * 1_000_000 + ns / 1000)
+    sec.checked_mul(1_000_000)
+        .and_then(|us| us.checked_add(ns / 1000))
+        .ok_or_else(|| {
+            format!(
+                "timestamp `{}` is beyond the range of µs in 64 bits",
+                excerpt(ts)
+            )
+        })
 }
 
 fn frame_of(text: &str) -> Result<Option<Frame>, String> {
     let (id_text, rest) = text
         .split_once('#')
-        .ok_or_else(|| format!("frame `{text}` has no `#`"))?;
-    let raw = u32::from_str_radix(id_text, 16)
-        .map_err(|_| format!("identifier `{id_text}` is not hex"))?;
+        .ok_or_else(|| format!("frame `{}` has no `#`", excerpt(text)))?;
+    let raw = Some(id_text)
+        .filter(|t| t.bytes().all(|b| b.is_ascii_hexdigit()))
+        .and_then(|t| u32::from_str_radix(t, 16).ok())
+        .ok_or_else(|| format!("identifier `{}` is not hex", excerpt(id_text)))?;
     let id = match id_text.len() {
         3 => FrameId::Standard(
             StandardId::new(raw as u16)
-                .ok_or_else(|| format!("identifier `{id_text}` is above 7FF"))?,
+                .ok_or_else(|| format!("identifier `{}` is above 7FF", excerpt(id_text)))?,
         ),
         8 if raw & CAN_ERR_FLAG != 0 => return Ok(None),
         8 => FrameId::Extended(raw & 0x1FFF_FFFF),
-        _ => return Err(format!("identifier `{id_text}` has neither 3 nor 8 digits")),
+        _ => {
+            return Err(format!(
+                "identifier `{}` has neither 3 nor 8 digits",
+                excerpt(id_text)
+            ));
+        }
     };
     let built = if let Some(fd) = rest.strip_prefix('#') {
         let mut chars = fd.chars();
         let flags = chars
             .next()
             .and_then(|c| c.to_digit(16))
-            .ok_or_else(|| format!("CAN FD frame `{text}` has no flags nibble"))?;
+            .ok_or_else(|| format!("CAN FD frame `{}` has no flags nibble", excerpt(text)))?;
         Frame::new(
             id,
             Format::Fd {
@@ -109,7 +127,8 @@ fn frame_of(text: &str) -> Result<Option<Frame>, String> {
         let dlc = if r.is_empty() {
             0
         } else {
-            r.parse().map_err(|_| format!("remote length `{r}`"))?
+            r.parse()
+                .map_err(|_| format!("remote length `{}`", excerpt(r)))?
         };
         Frame::remote(id, dlc)
     } else {
@@ -121,33 +140,55 @@ fn frame_of(text: &str) -> Result<Option<Frame>, String> {
 }
 
 fn bytes(hex: &str) -> Result<Vec<u8>, String> {
-    let digits: String = hex.chars().filter(|&c| c != '.').collect();
+    // NOTE: by bytes, not by string index: the text may hold any UTF-8 (a `€` in the data
+    // field must be refused as "not hex", not slice inside a character).
+    let digits: Vec<u8> = hex.bytes().filter(|&b| b != b'.').collect();
     if !digits.len().is_multiple_of(2) {
-        return Err(format!("data `{hex}` has an odd number of hex digits"));
+        return Err(format!(
+            "data `{}` has an odd number of hex digits",
+            excerpt(hex)
+        ));
     }
-    (0..digits.len())
-        .step_by(2)
-        .map(|i| {
-            u8::from_str_radix(&digits[i..i + 2], 16)
-                .map_err(|_| format!("data `{hex}` is not hex"))
+    digits
+        .chunks_exact(2)
+        .map(|pair| match (hex_digit(pair[0]), hex_digit(pair[1])) {
+            (Some(hi), Some(lo)) => Ok(hi << 4 | lo),
+            _ => Err(format!("data `{}` is not hex", excerpt(hex))),
         })
         .collect()
+}
+
+fn hex_digit(b: u8) -> Option<u8> {
+    char::from(b)
+        .to_digit(16)
+        .and_then(|d| u8::try_from(d).ok())
 }
 
 /// Reads every record of a log.
 ///
 /// # Errors
 ///
-/// [`HilError::File`] if it cannot be read, [`HilError::Log`] naming the first bad line.
+/// [`HilError::LogRead`] if it cannot be read (missing, a directory), [`HilError::Log`]
+/// naming the first bad line (malformed, or not UTF-8 text).
 pub fn read(path: &Path) -> Result<Vec<LogFrame>, HilError> {
-    let text = fs::read_to_string(path).map_err(|source| HilError::File {
-        path: path.display().to_string(),
+    let name = path.display().to_string();
+    let bytes = fs::read(path).map_err(|source| HilError::LogRead {
+        path: name.clone(),
         source,
+    })?;
+    let text = std::str::from_utf8(&bytes).map_err(|e| HilError::Log {
+        path: name.clone(),
+        line: bytes[..e.valid_up_to()]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count()
+            + 1,
+        message: "not UTF-8 text (a candump -L log is ASCII)".into(),
     })?;
     let mut out = Vec::new();
     for (i, l) in text.lines().enumerate() {
         let parsed = parse_line(l).map_err(|message| HilError::Log {
-            path: path.display().to_string(),
+            path: name.clone(),
             line: i + 1,
             message,
         })?;
@@ -245,5 +286,29 @@ mod tests {
             let e = parse_line(l).unwrap_err();
             assert!(e.contains(what), "{l}: {e}");
         }
+    }
+
+    #[test]
+    fn multibyte_text_in_a_field_is_refused_not_sliced() {
+        for l in [
+            "(1.000000) can0 181#1€",
+            "(1.000000) can0 181#€1",
+            "(1.000000) can0 1€1#00",
+            "(1.000000) can0 181##€00",
+            "(1.00000€) can0 181#00",
+            "(1.000000) can0 181#R€",
+        ] {
+            assert!(parse_line(l).is_err(), "{l}");
+        }
+        let e = parse_line(&format!("(1.0) vcan0 181#{}", "z".repeat(10_000))).unwrap_err();
+        assert!(e.len() < 100, "{e}");
+    }
+
+    #[test]
+    fn a_timestamp_beyond_64_bits_of_microseconds_is_refused() {
+        let e = parse_line("(18446744073710.000000) can0 181#00").unwrap_err();
+        assert!(e.contains("range"), "{e}");
+        assert!(parse_line("(+1.0) can0 181#00").is_err());
+        assert!(parse_line("(1.0) can0 +81#00").is_err());
     }
 }

@@ -58,6 +58,14 @@ pub enum HilError {
         /// What is wrong with it.
         message: String,
     },
+    /// A candump log could not be read (missing, a directory, no permission).
+    #[error("cannot read candump log {path}: {source}")]
+    LogRead {
+        /// The log file.
+        path: String,
+        /// The error.
+        source: std::io::Error,
+    },
     /// A file could not be read or written.
     #[error("{path}: {source}")]
     File {
@@ -73,7 +81,11 @@ impl HilError {
     /// failures while running.
     pub fn exit_code(&self) -> u8 {
         match self {
-            Self::Open(_) | Self::BusLoad { .. } | Self::Config(_) | Self::Log { .. } => 2,
+            Self::Open(_)
+            | Self::BusLoad { .. }
+            | Self::Config(_)
+            | Self::Log { .. }
+            | Self::LogRead { .. } => 2,
             Self::Bus { .. }
             | Self::Fault(_)
             | Self::Timeout { .. }

@@ -1,0 +1,52 @@
+//! How input and numbers appear in messages: every error line is one short line, whatever
+//! the input held.
+//!
+//! - Numbers go through [`num`] ([`railslip_core::Short`]): `1e300`, `16.68`, `0.5`, never
+//!   hundreds of digits.
+//! - Text echoed from the input goes through [`excerpt`]: at most [`EXCERPT_CHARS`]
+//!   characters, cut at a character boundary, control characters escaped, so a 50 MB line
+//!   or a NUL byte cannot flood or break the terminal.
+
+pub use railslip_core::Short;
+
+/// The most characters of input text a message quotes.
+pub const EXCERPT_CHARS: usize = 40;
+
+/// `x` in short form.
+pub fn num(x: f64) -> String {
+    Short(x).to_string()
+}
+
+/// `text` as a message quotes it: control characters escaped, cut to [`EXCERPT_CHARS`]
+/// characters with `…` when longer.
+pub fn excerpt(text: &str) -> String {
+    let mut out = String::new();
+    for (i, c) in text.chars().enumerate() {
+        if i == EXCERPT_CHARS {
+            out.push('…');
+            break;
+        }
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn excerpts_are_short_single_lines() {
+        assert_eq!(excerpt("181#00"), "181#00");
+        let long = "€".repeat(100);
+        let e = excerpt(&long);
+        assert_eq!(e.chars().count(), EXCERPT_CHARS + 1);
+        assert!(e.ends_with('…'));
+        assert_eq!(excerpt("a\nb\0"), "a\\nb\\u{0}");
+        assert_eq!(num(1e300), "1e300");
+    }
+}
