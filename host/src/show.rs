@@ -20,9 +20,14 @@ pub fn num(x: f64) -> String {
 /// `text` as a message quotes it: control characters escaped, cut to [`EXCERPT_CHARS`]
 /// characters with `…` when longer.
 pub fn excerpt(text: &str) -> String {
+    excerpt_to(text, EXCERPT_CHARS)
+}
+
+/// [`excerpt`] with room for `max_chars` characters.
+pub fn excerpt_to(text: &str, max_chars: usize) -> String {
     let mut out = String::new();
     for (i, c) in text.chars().enumerate() {
-        if i == EXCERPT_CHARS {
+        if i == max_chars {
             out.push('…');
             break;
         }

@@ -218,6 +218,10 @@ fn progress_bar(quiet: bool, name: &str) -> Option<indicatif::ProgressBar> {
 }
 
 /// A staging directory beside the output directory, moved into place on success.
+///
+/// Dropping it removes whatever is left of it, so an early return, an error or a panic
+/// (which unwinds through the drop) never leaves `.<name>.partial-<pid>` behind; after a
+/// [`commit`](Self::commit) nothing is left to remove.
 #[derive(Debug)]
 pub struct Staging {
     tmp: PathBuf,
@@ -264,11 +268,7 @@ impl Staging {
     ///
     /// [`HostError::Write`] if the move fails (the staging directory is then removed).
     pub fn commit(self) -> Result<(), HostError> {
-        let result = self.move_into_place();
-        if result.is_err() {
-            let _ = std::fs::remove_dir_all(&self.tmp);
-        }
-        result
+        self.move_into_place()
     }
 
     fn move_into_place(&self) -> Result<(), HostError> {
@@ -286,7 +286,43 @@ impl Staging {
     }
 
     /// Removes the staging directory and everything in it.
-    pub fn discard(self) {
+    pub fn discard(self) {}
+}
+
+impl Drop for Staging {
+    fn drop(&mut self) {
+        // NOTE: after a successful commit the directory is gone and this fails harmlessly.
         let _ = std::fs::remove_dir_all(&self.tmp);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_panic_while_writing_leaves_no_staging_directory() {
+        let parent = std::env::temp_dir().join(format!("railslip-staging-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&parent);
+        std::fs::create_dir_all(&parent).unwrap();
+        let target = parent.join("out");
+        let caught = std::panic::catch_unwind(|| {
+            let staging = Staging::create(&target).unwrap();
+            std::fs::write(staging.path().join("summary.json"), "{}").unwrap();
+            panic!("an internal bug while writing");
+        });
+        assert!(caught.is_err());
+        let left: Vec<_> = std::fs::read_dir(&parent).unwrap().collect();
+        assert!(left.is_empty(), "left behind: {left:?}");
+        let staging = Staging::create(&target).unwrap();
+        std::fs::write(staging.path().join("summary.json"), "{}").unwrap();
+        staging.commit().unwrap();
+        assert!(target.join("summary.json").exists());
+        let names: Vec<_> = std::fs::read_dir(&parent)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(names, ["out"]);
+        std::fs::remove_dir_all(&parent).unwrap();
     }
 }
