@@ -16,6 +16,7 @@ pub mod cli;
 pub mod contact_table;
 pub mod error;
 pub mod hil;
+pub mod limits;
 pub mod parallel;
 pub mod plant;
 pub mod plots;

@@ -20,7 +20,7 @@ pub struct BudgetArgs {
     #[arg(default_value = "paper-240m")]
     pub scenario: String,
     /// The step rate to check, Hz: the budget per step is 1/H.
-    #[arg(long, value_name = "H")]
+    #[arg(long, value_name = "H", allow_hyphen_values = true)]
     pub step_hz: f64,
     /// Steps to time, after a warm-up of 2 000.
     #[arg(long, default_value_t = 100_000, value_name = "N")]
@@ -128,7 +128,7 @@ fn check(args: &BudgetArgs) -> Result<(), HostError> {
     if !(args.step_hz.is_finite() && args.step_hz > 0.0) {
         return Err(HostError::Usage(format!(
             "--step-hz {} is not a positive step rate in Hz",
-            args.step_hz
+            crate::show::num(args.step_hz)
         )));
     }
     if !(1..=MAX_STEPS).contains(&args.steps) {

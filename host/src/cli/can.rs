@@ -27,16 +27,16 @@ pub fn dbc() -> Result<(), HostError> {
 #[derive(Debug, Clone, Args)]
 pub struct BusloadArgs {
     /// Nominal (arbitration) bit rate, bit/s.
-    #[arg(long, default_value_t = 500_000.0)]
+    #[arg(long, default_value_t = 500_000.0, allow_hyphen_values = true)]
     pub bitrate: f64,
     /// Contact frames published per second (all eight wheels), Hz.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub publish_hz: f64,
     /// CAN FD with bit-rate switching.
     #[arg(long)]
     pub fd: bool,
     /// CAN FD data-phase bit rate, bit/s.
-    #[arg(long, default_value_t = DEFAULT_FD_DATA_BITRATE)]
+    #[arg(long, default_value_t = DEFAULT_FD_DATA_BITRATE, allow_hyphen_values = true)]
     pub data_bitrate: f64,
     /// Count a lockstep rig's SYNC and the STATUS answering it every period.
     #[arg(long)]
@@ -94,7 +94,10 @@ pub fn busload(args: &BusloadArgs) -> Result<BusloadReport, HostError> {
         ("--data-bitrate", args.data_bitrate),
     ] {
         if !(v.is_finite() && v > 0.0) {
-            return Err(HostError::Usage(format!("{name} {v} must be positive")));
+            return Err(HostError::Usage(format!(
+                "{name} {} must be positive",
+                crate::show::num(v)
+            )));
         }
     }
     let data_bitrate = args.fd.then_some(args.data_bitrate);

@@ -35,19 +35,19 @@ pub struct HilArgs {
     #[arg(long)]
     pub steps: Option<u64>,
     /// Stop after S seconds (wall clock; simulated in lockstep).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub duration: Option<f64>,
     /// Advance one publish period per SYNC frame instead of pacing to the clock.
     #[arg(long)]
     pub lockstep: bool,
     /// Nominal bit rate of the bus, bit/s (for the bus-load check).
-    #[arg(long, default_value_t = 500_000.0)]
+    #[arg(long, default_value_t = 500_000.0, allow_hyphen_values = true)]
     pub bitrate: f64,
     /// Send CAN FD frames with bit-rate switching.
     #[arg(long)]
     pub fd: bool,
     /// CAN FD data-phase bit rate, bit/s.
-    #[arg(long, default_value_t = DEFAULT_FD_DATA_BITRATE)]
+    #[arg(long, default_value_t = DEFAULT_FD_DATA_BITRATE, allow_hyphen_values = true)]
     pub data_bitrate: f64,
     /// Run even when the frames need more than 70 % of the bus.
     #[arg(long)]
@@ -175,10 +175,10 @@ pub struct RigArgs {
     #[arg(long)]
     pub record: Option<PathBuf>,
     /// Longest wait for the plant's first STATUS, s.
-    #[arg(long, default_value_t = 120.0)]
+    #[arg(long, default_value_t = 120.0, allow_hyphen_values = true)]
     pub wait_s: f64,
     /// Longest wait for one period's answer, s.
-    #[arg(long, default_value_t = 30.0)]
+    #[arg(long, default_value_t = 30.0, allow_hyphen_values = true)]
     pub answer_timeout_s: f64,
     /// Send CAN FD frames.
     #[arg(long)]

@@ -15,8 +15,9 @@ use crate::plant::Plant;
 use crate::plots::{self, RunSeries};
 use crate::run::stations::{CurveStations, wheelset_offsets_m};
 use crate::run::wheel_stats::DOMINANT_BAND_HZ;
-use crate::run::{RunOptions, RunResult, Summary, simulate};
+use crate::run::{RunOptions, RunPlan, RunResult, Summary, simulate};
 use crate::scenario::Scenario;
+use crate::show::num;
 use crate::snapshot_file;
 
 /// Arguments of `railslip run`.
@@ -28,7 +29,12 @@ pub struct RunArgs {
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// Rate of timeseries.csv, Hz (decimated from the step rate).
-    #[arg(long, default_value_t = 2000.0, value_name = "HZ")]
+    #[arg(
+        long,
+        default_value_t = 2000.0,
+        value_name = "HZ",
+        allow_hyphen_values = true
+    )]
     pub output_hz: f64,
     /// No progress bar.
     #[arg(long)]
@@ -89,7 +95,7 @@ pub fn run(args: &RunArgs, json: bool) -> Result<(), HostError> {
     if !(args.output_hz.is_finite() && args.output_hz > 0.0) {
         return Err(HostError::Usage(format!(
             "--output-hz {}: must be a positive number of Hz",
-            args.output_hz
+            num(args.output_hz)
         )));
     }
     let (scenario, plant) = match (&args.resume, &args.scenario) {
@@ -104,6 +110,22 @@ pub fn run(args: &RunArgs, json: bool) -> Result<(), HostError> {
             ));
         }
     };
+    let (start_m, speed_mps) = plant
+        .as_ref()
+        .map_or((scenario.params.start_m, scenario.params.speed_mps), |p| {
+            (p.output().distance_m, p.output().speed_mps)
+        });
+    let figures = args.steps.is_none() && plant.is_none();
+    RunPlan::new(
+        &scenario,
+        (start_m, speed_mps),
+        args.steps,
+        Some(args.output_hz),
+        figures,
+    )?;
+    if let Some(file) = &args.snapshot {
+        check_snapshot_path(file)?;
+    }
     let staging = Staging::create(&args.out)?;
     let result = run_into(&scenario, plant, args, staging.path());
     match result {
@@ -140,11 +162,12 @@ fn run_into(
         b.finish_and_clear();
     }
     let result = result?;
+    // NOTE: a resumed or fixed-step run covers part of the curve at most; figures need all.
+    write_outputs(scenario, &result, dir, args.steps.is_none() && !resumed)?;
+    // NOTE: after the outputs, so that a run whose outputs fail leaves no snapshot.
     if let Some(file) = &args.snapshot {
         snapshot_file::save(file, &scenario.to_toml(), result.plant.as_ref())?;
     }
-    // NOTE: a resumed or fixed-step run covers part of the curve at most; figures need all.
-    write_outputs(scenario, &result, dir, args.steps.is_none() && !resumed)?;
     Ok(result.summary)
 }
 
@@ -195,6 +218,26 @@ pub fn write_outputs(
         plots::write_figures(dir, &series)?;
     }
     Ok(())
+}
+
+/// `--snapshot FILE` is written after the run: refuse up front a path that cannot take a
+/// file (a directory, or in a directory that does not exist).
+fn check_snapshot_path(file: &Path) -> Result<(), HostError> {
+    let bad = |why: &str| {
+        HostError::Usage(format!(
+            "--snapshot {}: {why}",
+            crate::show::excerpt(&file.display().to_string())
+        ))
+    };
+    if file.is_dir() {
+        return Err(bad("is a directory; give a file name"));
+    }
+    match file.parent() {
+        Some(d) if !d.as_os_str().is_empty() && !d.is_dir() => {
+            Err(bad("its directory does not exist"))
+        }
+        _ => Ok(()),
+    }
 }
 
 fn write_file(path: &Path, bytes: &[u8]) -> Result<(), HostError> {

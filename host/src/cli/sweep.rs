@@ -112,6 +112,11 @@ pub fn run(args: &SweepArgs, json: bool) -> Result<(), HostError> {
     let shard = shard(args)?;
     let jobs = match args.jobs {
         Some(0) => return Err(usage("--jobs must be at least 1")),
+        Some(j) if j > MAX_JOBS => {
+            return Err(usage(&format!(
+                "--jobs {j}: at most {MAX_JOBS} worker threads"
+            )));
+        }
         Some(j) => j,
         // NOTE: without cgroups a Slurm task sees every core; its allocation is this.
         None => std::env::var("SLURM_CPUS_PER_TASK")
@@ -126,6 +131,9 @@ pub fn run(args: &SweepArgs, json: bool) -> Result<(), HostError> {
     let report = sweep::run(&base, &params, out, &SweepOptions { shard, jobs })?;
     emit(&report, json)
 }
+
+/// The most worker threads `--jobs` may ask for (each holds a simulation).
+const MAX_JOBS: usize = 1024;
 
 /// The shard from the flags, else from Slurm's array variables, else (0, 1).
 fn shard(args: &SweepArgs) -> Result<(usize, usize), HostError> {

@@ -358,7 +358,9 @@ pub fn receptance(args: ReceptanceArgs) -> Result<ReceptanceReport, HostError> {
     let to = ParamError::check("track.receptance.to_hz", args.to_hz, ValidRange::POSITIVE)?;
     if from >= to {
         return Err(HostError::Usage(format!(
-            "--from {from} Hz must be below --to {to} Hz"
+            "--from {} Hz must be below --to {} Hz",
+            crate::show::num(from),
+            crate::show::num(to)
         )));
     }
     if !(2..=100_000).contains(&args.points) {

@@ -11,6 +11,12 @@ use super::ProfileError;
 /// describe a tread, a crown or a flange; fewer is almost certainly a truncated file.
 pub const MIN_POINTS: usize = 10;
 
+/// The largest extent of a profile in either coordinate, m. A wheel tread with its flange
+/// is about 0.14 m wide and a rail head 0.07 m; the contact search samples a profile every
+/// [`SAMPLE_STEP_M`], so this bound (10 000 samples) also bounds its memory and time. A
+/// profile written in metres instead of millimetres, or scaled by mistake, is refused here.
+pub const MAX_EXTENT_M: f64 = 1.0;
+
 /// The shipped new wheel: 1:20 cone, R18 flange root, 70° flange, 28 mm flange height.
 pub const NEW_WHEEL: &str = include_str!("../../profiles/wheel-new.txt");
 /// The shipped worn wheel: hollow tread R300 with a false flange, worn flange.
@@ -72,13 +78,19 @@ impl Profile {
             }
             let mut v = [0.0; 2];
             for (k, (col, name)) in cols.iter().zip(["y", "z"]).enumerate() {
-                let x: f64 = col
-                    .parse()
-                    .map_err(|_| err(Some(line), format!("{name} = '{col}' is not a number")))?;
+                let x: f64 = col.parse().map_err(|_| {
+                    err(
+                        Some(line),
+                        format!("{name} = '{}' is not a number", crate::show::excerpt(col)),
+                    )
+                })?;
                 if !x.is_finite() {
                     return Err(err(
                         Some(line),
-                        format!("{name} = {col} is not a finite number"),
+                        format!(
+                            "{name} = {} is not a finite number",
+                            crate::show::excerpt(col)
+                        ),
                     ));
                 }
                 v[k] = x;
@@ -90,8 +102,10 @@ impl Profile {
                 return Err(err(
                     Some(line),
                     format!(
-                        "lateral coordinate y = {y_mm} mm does not increase \
-                         (line {prev_line} has y = {prev_y} mm); profiles must be strictly monotone in y"
+                        "lateral coordinate y = {} mm does not increase \
+                         (line {prev_line} has y = {} mm); profiles must be strictly monotone in y",
+                        crate::show::num(y_mm),
+                        crate::show::num(prev_y)
                     ),
                 ));
             }
@@ -108,6 +122,27 @@ impl Profile {
                     if y_m.len() == 1 { "" } else { "s" }
                 ),
             ));
+        }
+        let span = |v: &[f64]| {
+            let (lo, hi) = v
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
+                    (lo.min(x), hi.max(x))
+                });
+            hi - lo
+        };
+        for (name, extent_m) in [("lateral (y)", span(&y_m)), ("vertical (z)", span(&z_m))] {
+            if extent_m > MAX_EXTENT_M {
+                return Err(err(
+                    None,
+                    format!(
+                        "its {name} coordinates span {} mm; a wheel or rail profile spans at \
+                         most {} mm (coordinates are in mm)",
+                        crate::show::num(extent_m * 1e3),
+                        crate::show::num(MAX_EXTENT_M * 1e3)
+                    ),
+                ));
+            }
         }
         Ok(Self {
             source: source.to_owned(),

@@ -386,3 +386,21 @@ fn a_rail_too_narrow_for_the_contact_is_a_profile_error() {
     assert_eq!(p.path, "narrow.rail");
     assert!(p.message.contains("end of the profile"), "{e}");
 }
+
+#[test]
+fn a_profile_scaled_far_beyond_a_wheel_is_refused_before_sampling() {
+    let scaled: String = super::profile::NEW_WHEEL
+        .lines()
+        .filter(|l| !l.trim_start().starts_with('#') && !l.trim().is_empty())
+        .map(|l| {
+            let v: Vec<f64> = l.split_whitespace().map(|x| x.parse().unwrap()).collect();
+            format!("{} {}\n", v[0] * 1e6, v[1] * 1e6)
+        })
+        .collect();
+    let e = Profile::parse(&scaled, "big.txt").unwrap_err().to_string();
+    assert!(
+        e.contains("big.txt") && e.contains("at most 1000 mm"),
+        "{e}"
+    );
+    assert!(e.len() < 160, "{e}");
+}

@@ -148,7 +148,10 @@ impl HilConfig {
                 Some(n)
             }
             (None, Some(s)) => {
-                return Err(HilError::Config(format!("--duration {s} must be positive")));
+                return Err(HilError::Config(format!(
+                    "--duration {} must be positive",
+                    crate::show::num(s)
+                )));
             }
             (None, None) => None,
         };
@@ -177,7 +180,10 @@ impl HilConfig {
             if let Some(v) = rate
                 && !(v.is_finite() && v > 0.0)
             {
-                return Err(HilError::Config(format!("{name} {v} must be positive")));
+                return Err(HilError::Config(format!(
+                    "{name} {} must be positive",
+                    crate::show::num(v)
+                )));
             }
         }
         let load = self.bus_load().load_fraction;

@@ -13,6 +13,9 @@ use railslip_core::sim::{
 /// step: at 64 and 128 the default 1e-4 s is refused with the largest stable `step_s`.
 pub const MODE_COUNTS: [usize; 3] = [32, 64, 128];
 
+/// Sleeper bays in the track window of every built size (29 sleepers).
+pub const WINDOW_BAYS: usize = 30;
+
 /// A running simulation, whatever its size.
 pub trait Plant: Send {
     /// Advances one step. See [`Simulation::step`].
@@ -108,7 +111,7 @@ pub fn build(
         p: SimParams,
         t: &ContactTable,
     ) -> Result<Box<dyn Plant>, ConfigError> {
-        Ok(Box::new(Simulation::<M, 29>::new(p, t)?))
+        Ok(Box::new(Simulation::<M, { WINDOW_BAYS - 1 }>::new(p, t)?))
     }
     Some(match modes {
         32 => boxed::<32>(params, table),

@@ -17,14 +17,166 @@ pub use self::record::Record;
 use self::stations::{CurveStations, end_station_m, left_is_high, rail_of, wheelset_offsets_m};
 pub use self::summary::Summary;
 use self::wheel_stats::WheelStats;
-use crate::HostError;
 use crate::plant::Plant;
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, ScenarioError};
+use crate::show::num;
+use crate::{HostError, limits};
 
 /// Rate of the series the dominant frequencies are taken from, Hz (block means of the
 /// step-rate signal, so a 2 kHz series carries 0–1 kHz without aliasing the rails'
 /// pinned-pinned ripple into the stick–slip band).
 pub const ANALYSIS_HZ: f64 = 2000.0;
+
+/// Samples of the record reserved up front at most; a longer record grows as it fills
+/// (its total is bounded by [`limits::MEMORY_MIB`] before the run).
+const RESERVED_SAMPLES: u64 = 1 << 20;
+
+/// Bytes one record sample keeps: distance, time and six quantities per wheel, as f64.
+pub const RECORD_SAMPLE_BYTES: u64 = 8 * (2 + 6 * WHEELS as u64);
+
+/// Bytes one arc-series sample keeps, all wheels, with the spectrum's complex work buffer.
+const ARC_SAMPLE_BYTES: u64 = WHEELS as u64 * (8 + 16);
+
+/// What a run will do, worked out and checked against [`limits`] before its first step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunPlan {
+    /// Steps to run.
+    pub total_steps: u64,
+    /// Steps per analysis block (the arc series' rate is 1 / (block h)).
+    pub block: u32,
+    /// Steps per record sample (`None`: no record).
+    pub every: Option<u64>,
+    /// Record samples the run will keep.
+    pub record_samples: u64,
+}
+
+impl RunPlan {
+    /// The plan for `scenario` from car-body station and speed `start` (m, m/s): `steps`
+    /// steps or (`None`) up to [`end_station_m`]; a record at `output_hz`; with `figures`,
+    /// also the samples the figures need on the leading wheelset's arc.
+    ///
+    /// # Errors
+    ///
+    /// The scenario's or the flag's error when the run needs more steps than
+    /// [`limits::STEPS`], more memory than [`limits::MEMORY_MIB`], or (with `figures`) gives
+    /// the figures fewer than [`crate::plots::MIN_SAMPLES`] samples on the arc: `arc_m`
+    /// when no output rate could, `--output-hz` otherwise.
+    pub fn new(
+        scenario: &Scenario,
+        start: (f64, f64),
+        steps: Option<u64>,
+        output_hz: Option<f64>,
+        figures: bool,
+    ) -> Result<Self, HostError> {
+        let p = &scenario.params;
+        let h = p.step_s;
+        let (start_m, speed_mps) = start;
+        let needed_steps = match steps {
+            Some(n) => {
+                limits::STEPS
+                    .check(n as f64, &format!("--steps {n}"), "")
+                    .map_err(HostError::Usage)?;
+                n as f64
+            }
+            None => {
+                let end_m = end_station_m(p);
+                let needed = ((end_m - start_m).max(0.0) / (speed_mps * h)).ceil();
+                let what = format!(
+                    "the run from {} m to {} m at {} km/h in steps of {} s",
+                    num(start_m),
+                    num(end_m),
+                    num(speed_mps * 3.6),
+                    num(h)
+                );
+                limits::STEPS
+                    .check(needed, &what, "")
+                    .map_err(|m| ScenarioError::whole(&scenario.origin, m))?;
+                needed
+            }
+        };
+        // NOTE: checked above: a whole number of at most the steps limit, so it fits.
+        let total_steps = needed_steps as u64;
+        let block = ((1.0 / (h * ANALYSIS_HZ)).round() as u32).max(1);
+        let every = output_hz.map(|hz| ((1.0 / (h * hz)).round() as u64).max(1));
+        let record_samples = every.map_or(0, |e| total_steps / e + 1);
+        let stations = CurveStations::of(p);
+        let arc_steps = (stations.arc_end_m - stations.arc_start_m) / (speed_mps * h);
+        let arc_samples = arc_steps.min(needed_steps) / f64::from(block);
+        let bytes = record_samples as f64 * RECORD_SAMPLE_BYTES as f64
+            + arc_samples * ARC_SAMPLE_BYTES as f64;
+        let what = match output_hz {
+            Some(hz) => format!(
+                "the record of {} steps at --output-hz {} ({} samples) with the arc series",
+                num(needed_steps),
+                num(hz),
+                num(record_samples as f64)
+            ),
+            None => format!("the arc series of {} steps", num(needed_steps)),
+        };
+        let instead = if output_hz.is_some() {
+            "lower --output-hz"
+        } else {
+            ""
+        };
+        limits::MEMORY_MIB
+            .check((bytes / limits::MIB).ceil(), &what, instead)
+            .map_err(HostError::Usage)?;
+        let plan = Self {
+            total_steps,
+            block,
+            every,
+            record_samples,
+        };
+        if figures && let Some(hz) = output_hz {
+            plan.check_figure_samples(scenario, speed_mps, hz)?;
+        }
+        Ok(plan)
+    }
+
+    /// The figures zoom into and take the spectrum of the leading wheelset's arc, so they
+    /// need [`crate::plots::MIN_SAMPLES`] record samples on it.
+    fn check_figure_samples(
+        &self,
+        scenario: &Scenario,
+        speed_mps: f64,
+        output_hz: f64,
+    ) -> Result<(), HostError> {
+        let p = &scenario.params;
+        let h = p.step_s;
+        let arc_m = p.curve.arc_m;
+        // NOTE: one more than the minimum: the samples' phase against the arc's ends may
+        // lose one.
+        let needed = (crate::plots::MIN_SAMPLES + 1) as f64;
+        let spacing_m = |every: u64| speed_mps * h * every as f64;
+        let every = self.every.unwrap_or(1);
+        if arc_m / spacing_m(every) >= needed {
+            return Ok(());
+        }
+        let arc_s = arc_m / speed_mps;
+        let coarsest = (arc_m / (spacing_m(1) * needed)).floor();
+        if coarsest < 1.0 {
+            return Err(scenario
+                .error_at(
+                    "arc_m",
+                    format!(
+                        "{} m is too short for the figures: they need {} samples on the arc and even one per step gives {}; lengthen the arc, or run --steps N (no figures)",
+                        num(arc_m),
+                        num(needed),
+                        num((arc_m / spacing_m(1)).floor())
+                    ),
+                )
+                .into());
+        }
+        Err(HostError::Usage(format!(
+            "--output-hz {}: the figures need {} samples on the arc ({} s at {} km/h), so at least {} Hz",
+            num(output_hz),
+            num(needed),
+            num(arc_s),
+            num(speed_mps * 3.6),
+            num(1.0 / (h * coarsest))
+        )))
+    }
+}
 
 /// How to run.
 #[derive(Default)]
@@ -68,20 +220,19 @@ pub fn simulate(
     let h = p.step_s;
     let stations = CurveStations::of(&p);
     let offsets = wheelset_offsets_m(&p);
-    let start_m = plant.output().distance_m;
-    let end_m = end_station_m(&p);
-    let total_steps = options.steps.unwrap_or_else(|| {
-        let speed = plant.output().speed_mps;
-        ((end_m - start_m).max(0.0) / (speed * h)).ceil() as u64
-    });
-    let block = ((1.0 / (h * ANALYSIS_HZ)).round() as u32).max(1);
+    let start = *plant.output();
+    let plan = RunPlan::new(
+        scenario,
+        (start.distance_m, start.speed_mps),
+        options.steps,
+        options.output_hz,
+        false,
+    )?;
+    let (total_steps, block, every) = (plan.total_steps, plan.block, plan.every);
     let analysis_hz = 1.0 / (f64::from(block) * h);
-    let every = options
-        .output_hz
-        .map(|hz| ((1.0 / (h * hz)).round() as u64).max(1));
     let mut record = Record::new(
         every.map_or(0.0, |e| 1.0 / (e as f64 * h)),
-        every.map_or(0, |e| (total_steps / e) as usize + 1),
+        usize::try_from(plan.record_samples.min(RESERVED_SAMPLES)).unwrap_or(0),
     );
     let mut stats: [WheelStats; WHEELS] = Default::default();
     let wall = Instant::now();

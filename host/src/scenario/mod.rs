@@ -22,6 +22,7 @@
 //! for bit.
 
 pub mod builtin;
+pub mod checks;
 pub mod error;
 pub mod friction_table;
 pub mod model;
@@ -30,6 +31,7 @@ pub mod spec;
 use std::path::Path;
 
 use railslip_core::sim::{ConfigError, SimParams};
+use railslip_core::track::TrackError;
 use toml_edit::{Item, TableLike};
 
 pub use self::error::ScenarioError;
@@ -38,6 +40,7 @@ use self::spec::{KEYS, Spec, Value};
 use crate::HostError;
 use crate::contact_table::{self, Profile, TableOptions};
 use crate::plant::{self, Plant};
+use crate::show::num;
 
 /// A scenario, resolved and checked.
 #[derive(Debug, Clone)]
@@ -56,6 +59,9 @@ pub struct Scenario {
     pub params: SimParams,
     /// The 1-based line of each top-level key in the source (none for built-ins).
     lines: Vec<(String, usize)>,
+    /// The keys the source wrote (top-level, and `model.<path>` per override), which an
+    /// error about a derived value names ([`checks::blame`]).
+    written: Vec<String>,
 }
 
 impl Scenario {
@@ -118,6 +124,7 @@ impl Scenario {
         let mut description = String::new();
         let mut overrides = Vec::new();
         let mut lines = Vec::new();
+        let mut written = Vec::new();
         for (k, item) in root.iter() {
             let line = root
                 .key(k)
@@ -125,6 +132,9 @@ impl Scenario {
                 .map(|s| error::line_of(text, s.start));
             if let Some(l) = line {
                 lines.push((k.to_string(), l));
+            }
+            if !matches!(k, "name" | "description" | "model") {
+                written.push(k.to_string());
             }
             match k {
                 "name" | "description" => {
@@ -170,6 +180,9 @@ impl Scenario {
         })?;
         s.origin = origin.to_string();
         s.lines = lines;
+        s.written = written;
+        s.written
+            .extend(s.overrides.iter().map(|o| format!("model.{}", o.path)));
         if let Some(e) = s.cross_check() {
             return Err(e);
         }
@@ -198,6 +211,7 @@ impl Scenario {
             overrides,
             params,
             lines: Vec::new(),
+            written: Vec::new(),
         };
         Ok(s)
     }
@@ -251,6 +265,8 @@ impl Scenario {
                 e
             })?;
         s.origin = origin;
+        s.written.clone_from(&self.written);
+        s.written.push(key.to_string());
         match s.cross_check() {
             Some(e) => Err(e),
             None => Ok(s),
@@ -260,11 +276,13 @@ impl Scenario {
     /// Checks between keys and the core's own parameter checks.
     fn cross_check(&self) -> Option<ScenarioError> {
         if self.spec.mu_k > self.spec.mu_s {
-            return Some(self.error_at(
+            return Some(checks::blame(
+                self,
                 "mu_k",
                 format!(
                     "mu_k {} is above mu_s {}: kinetic friction cannot exceed static",
-                    self.spec.mu_k, self.spec.mu_s
+                    num(self.spec.mu_k),
+                    num(self.spec.mu_s)
                 ),
             ));
         }
@@ -272,20 +290,27 @@ impl Scenario {
         let wagon_m = 2.0 * (g.bogie_half_distance_m + g.half_wheelbase_m);
         let front_m = self.params.start_m + 0.5 * wagon_m;
         if front_m > self.spec.lead_in_m {
-            return Some(self.error_at(
+            return Some(checks::blame(
+                self,
                 "lead_in_m",
                 format!(
                     "{} m is too short: the run starts from the static equilibrium on tangent, \
-                     so the lead-in must hold the wagon's wheelsets from its start ({front_m:.2} m)",
-                    self.spec.lead_in_m
+                     so the lead-in must hold the wagon's wheelsets from its start ({} m)",
+                    num(self.spec.lead_in_m),
+                    num(front_m)
                 ),
             ));
         }
         if let Err(e) = self.params.validate() {
-            let key = core_name_to_key(e.name);
-            return Some(self.error_at(key, e.to_string()));
+            let key = checks::key_for(self, e.name);
+            return Some(checks::blame(self, &key, e.to_string()));
         }
-        None
+        checks::before_build(self)
+    }
+
+    /// Whether the source wrote `key` (a top-level key or `model.<path>`).
+    pub fn wrote(&self, key: &str) -> bool {
+        self.written.iter().any(|k| k == key)
     }
 
     /// An error at scenario key `key` (its line if the source had it).
@@ -351,27 +376,30 @@ impl Scenario {
     fn config_error(&self, e: &ConfigError) -> ScenarioError {
         match e {
             ConfigError::StepTooLarge { .. } => self.error_at("step_s", e.to_string()),
-            ConfigError::Param(p) => self.error_at(core_name_to_key(p.name), e.to_string()),
+            ConfigError::Param(p) | ConfigError::Track(TrackError::Param(p)) => {
+                checks::blame(self, &checks::key_for(self, p.name), e.to_string())
+            }
+            ConfigError::Track(TrackError::JumpBays { .. }) => {
+                checks::blame(self, "model.track.window.jump_bays", e.to_string())
+            }
+            ConfigError::Track(TrackError::LeadMargin { .. }) => {
+                checks::blame(self, "model.track.window.lead_margin_m", e.to_string())
+            }
+            ConfigError::WindowTooShort {
+                window_m,
+                required_m,
+            } => checks::blame(
+                self,
+                "track window",
+                format!(
+                    "the track window of {} m is shorter than the {} m the wagon's contacts \
+                     and margins need",
+                    num(*window_m),
+                    num(*required_m)
+                ),
+            ),
             _ => ScenarioError::whole(&self.origin, e.to_string()),
         }
-    }
-}
-
-/// The scenario key for a core parameter name, so that a core range error points at the
-/// line the user wrote.
-fn core_name_to_key(name: &str) -> &str {
-    match name {
-        "sim.speed_mps" => "speed_kmh",
-        "sim.step_s" => "step_s",
-        "alignment.radius_m" => "radius_m",
-        "alignment.cant_m" => "cant_mm",
-        "alignment.transition_m" => "transition_m",
-        "alignment.arc_m" => "arc_m",
-        "alignment.lead_in_m" => "lead_in_m",
-        "alignment.lead_out_m" => "lead_out_m",
-        n if n.contains("mu_static") => "mu_s",
-        n if n.contains("mu_kinetic") => "mu_k",
-        n => n,
     }
 }
 

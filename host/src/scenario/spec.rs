@@ -8,6 +8,7 @@ use railslip_core::params::WagonParams;
 use railslip_core::sim::{DEFAULT_STEP_S, STEP_RANGE_S, SimParams};
 
 use crate::plant::MODE_COUNTS;
+use crate::show::Short;
 
 /// Which wagon parameter set.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -251,14 +252,14 @@ pub fn check(key: &Key, value: &Value) -> Result<(), String> {
             if x.is_finite() && above && *x <= max {
                 Ok(())
             } else {
-                Err(format!("{x} is out of range: {}", key.doc))
+                Err(format!("{} is out of range: {}", Short(*x), key.doc))
             }
         }
         (Kind::Modes, Value::Number(x)) => {
             if MODE_COUNTS.iter().any(|&m| m as f64 == *x) {
                 Ok(())
             } else {
-                Err(format!("{x} is not a built size: {}", key.doc))
+                Err(format!("{} is not a built size: {}", Short(*x), key.doc))
             }
         }
         (Kind::Text(allowed), Value::Text(s)) => {
@@ -271,7 +272,11 @@ pub fn check(key: &Key, value: &Value) -> Result<(), String> {
             } else if allowed.contains(&s.as_str()) {
                 Ok(())
             } else {
-                Err(format!("`{s}` is not one of {}", allowed.join(", ")))
+                Err(format!(
+                    "`{}` is not one of {}",
+                    crate::show::excerpt(s),
+                    allowed.join(", ")
+                ))
             }
         }
         (Kind::Text(_), Value::Number(_)) => Err(format!("expected a string: {}", key.doc)),

@@ -1,8 +1,9 @@
 //! A sweep's cases: the Cartesian product of `--param KEY=V1,V2,…` over a base scenario, in
 //! a fixed order (the last parameter varies fastest), each with a stable case number.
 
-use crate::HostError;
+use crate::run::RunPlan;
 use crate::scenario::Scenario;
+use crate::{HostError, limits};
 
 /// The pseudo-key that sweeps the base scenario itself.
 pub const SCENARIO_KEY: &str = "scenario";
@@ -62,7 +63,18 @@ pub fn cases(base: &Scenario, params: &[Param]) -> Result<Vec<Case>, HostError> 
             return Err(HostError::Usage(format!("--param {} given twice", p.key)));
         }
     }
-    let total: usize = params.iter().map(|p| p.values.len()).product();
+    let counts: Vec<String> = params.iter().map(|p| p.values.len().to_string()).collect();
+    let total = params
+        .iter()
+        .try_fold(1_usize, |n, p| n.checked_mul(p.values.len()));
+    limits::CASES
+        .check(
+            total.map_or(f64::INFINITY, |n| n as f64),
+            &format!("the sweep of {} values", counts.join(" x ")),
+            "sweep fewer values",
+        )
+        .map_err(HostError::Usage)?;
+    let total = total.unwrap_or(0);
     let mut out = Vec::with_capacity(total);
     for id in 0..total {
         let mut rest = id;
@@ -81,6 +93,9 @@ pub fn cases(base: &Scenario, params: &[Param]) -> Result<Vec<Case>, HostError> 
         for (k, v) in values.iter().filter(|(k, _)| k != SCENARIO_KEY) {
             scenario = scenario.with(k, v)?;
         }
+        // NOTE: every case's run is checked against the limits here, before any case runs.
+        let p = &scenario.params;
+        RunPlan::new(&scenario, (p.start_m, p.speed_mps), None, None, false)?;
         scenario.name = format!("{}#{id}", scenario.name);
         out.push(Case {
             id,
@@ -138,5 +153,27 @@ mod tests {
         assert!(e.to_string().contains("radius_m"), "{e}");
         let e = cases(&base, &[Param::parse("radius_m=-1").unwrap()]).unwrap_err();
         assert!(e.to_string().contains("out of range"), "{e}");
+    }
+
+    #[test]
+    fn a_product_beyond_the_case_limit_is_refused_before_it_is_built() {
+        let base = Scenario::resolve("paper-240m").unwrap();
+        let values: Vec<String> = (0..1000).map(|i| format!("{}", 40 + i % 50)).collect();
+        let arg = |k: &str| Param::parse(&format!("{k}={}", values.join(","))).unwrap();
+        let params = [
+            arg("speed_kmh"),
+            arg("cant_mm"),
+            arg("model.wagon.wedge.mu"),
+        ];
+        let e = cases(&base, &params).unwrap_err().to_string();
+        assert!(
+            e.contains("1000 x 1000 x 1000") && e.contains("RAILSLIP_MAX_CASES"),
+            "{e}"
+        );
+        let huge: Vec<Param> = (0..8)
+            .map(|i| Param::parse(&format!("model.p{i}={}", values.join(","))).unwrap())
+            .collect();
+        let e = cases(&base, &huge).unwrap_err().to_string();
+        assert!(e.contains("needs inf cases"), "{e}");
     }
 }

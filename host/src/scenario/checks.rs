@@ -1,0 +1,162 @@
+//! Checks of derived values before anything is built, and which key an error names.
+//!
+//! A bound often comes from another key: the transition's limit π·R from `radius_m`, μk's
+//! from `mu_s`, the window's room from the sleeper spacing and the jump. When the user did
+//! not write the key whose value is out of range, the error names the key they did write
+//! that set its bound, with its line ([`blame`]), so the message always points at a line
+//! of the file.
+
+use railslip_core::track::TrackError;
+
+use super::{Scenario, ScenarioError};
+use crate::show::num;
+
+/// Keys whose bounds come from other keys: (key, the keys that set its bound).
+const BOUND_BY: [(&str, &[&str]); 5] = [
+    ("transition_m", &["radius_m"]),
+    ("mu_k", &["mu_s"]),
+    ("cant_mm", &["model.curve.cant_base_m"]),
+    (
+        "lead_in_m",
+        &[
+            "model.start_m",
+            "load",
+            "model.wagon.geometry.bogie_half_distance_m",
+            "model.wagon.geometry.half_wheelbase_m",
+        ],
+    ),
+    ("track window", WINDOW_KEYS),
+];
+
+/// What sets the room in the track window the wagon needs.
+const WINDOW_KEYS: &[&str] = &[
+    "model.track.window.jump_bays",
+    "model.track.sleeper_spacing_m",
+    "model.track.window.lead_margin_m",
+    "load",
+    "model.wagon.geometry.bogie_half_distance_m",
+    "model.wagon.geometry.half_wheelbase_m",
+];
+
+/// Sleeper bays in the simulation's track window (every size: 29 sleepers).
+pub const WINDOW_BAYS: usize = crate::plant::WINDOW_BAYS;
+
+/// An error about `key`, at the key the user wrote: `key` itself when written, else the
+/// first written key that sets its bound ([`BOUND_BY`]), else `key` without a line.
+pub fn blame(s: &Scenario, key: &str, message: String) -> ScenarioError {
+    if s.wrote(key) {
+        return s.error_at(key, message);
+    }
+    let by = BOUND_BY
+        .iter()
+        .find(|(k, _)| *k == key)
+        .and_then(|(_, deps)| deps.iter().find(|d| s.wrote(d)));
+    match by {
+        Some(dep) if key == "track window" => s.error_at(dep, message),
+        Some(dep) => s.error_at(dep, format!("puts `{key}` out of range: {message}")),
+        None if key == "track window" => ScenarioError::whole(&s.origin, message),
+        None => s.error_at(key, message),
+    }
+}
+
+/// The scenario key for core parameter `name`: a top-level key, the written `[model]`
+/// path it is the end of (`wedge.mu` → `model.wagon.wedge.mu`), or `model.<name>`.
+pub fn key_for(s: &Scenario, name: &str) -> String {
+    let top = match name {
+        "sim.speed_mps" => Some("speed_kmh"),
+        "sim.step_s" => Some("step_s"),
+        "sim.start_m" => Some("model.start_m"),
+        "alignment.radius_m" => Some("radius_m"),
+        "alignment.cant_m" => Some("cant_mm"),
+        "alignment.transition_m" => Some("transition_m"),
+        "alignment.arc_m" => Some("arc_m"),
+        "alignment.lead_in_m" => Some("lead_in_m"),
+        "alignment.lead_out_m" => Some("lead_out_m"),
+        "alignment.cant_base_m" => Some("model.curve.cant_base_m"),
+        n if n.contains("mu_static") => Some("mu_s"),
+        n if n.contains("mu_kinetic") => Some("mu_k"),
+        _ => None,
+    };
+    if let Some(k) = top {
+        return k.to_string();
+    }
+    let suffix = format!(".{name}");
+    s.written
+        .iter()
+        .find(|w| {
+            w.strip_prefix("model.")
+                .is_some_and(|p| p == name || p.ends_with(&suffix))
+        })
+        .cloned()
+        .unwrap_or_else(|| format!("model.{name}"))
+}
+
+/// Checks that need no plant: the track's own ranges (before the window is laid out with
+/// them), the jump rule, and the wagon's start on the alignment.
+pub fn before_build(s: &Scenario) -> Option<ScenarioError> {
+    let p = &s.params;
+    if let Err(e) = p.track.validate() {
+        return Some(blame(s, &key_for(s, e.name), e.to_string()));
+    }
+    let jump = p.track.window.jump_bays;
+    if !(1..WINDOW_BAYS).contains(&jump) {
+        let e = TrackError::JumpBays {
+            jump_bays: jump,
+            bays: WINDOW_BAYS,
+        };
+        return Some(blame(s, "model.track.window.jump_bays", e.to_string()));
+    }
+    let g = &p.wagon.geometry;
+    let reach_m = g.bogie_half_distance_m + g.half_wheelbase_m;
+    let trail_m = p.start_m - reach_m;
+    if !(trail_m >= 0.0) {
+        return Some(blame(
+            s,
+            "model.start_m",
+            format!(
+                "{} m puts the trailing wheelset {} m before the start of the track (station 0); \
+                 the car body starts at least {} m in",
+                num(p.start_m),
+                num(-trail_m),
+                num(reach_m)
+            ),
+        ));
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn refused(text: &str) -> String {
+        Scenario::parse(text, "t.toml").unwrap_err().to_string()
+    }
+
+    #[test]
+    fn a_derived_bound_names_the_key_that_was_written_with_its_line() {
+        let e = refused("name = \"x\"\nradius_m = 1\n");
+        assert!(e.starts_with("t.toml:2: key `radius_m`"), "{e}");
+        assert!(e.contains("transition_m") && e.contains("3.142"), "{e}");
+        let e = refused("mu_s = 0.1\n");
+        assert!(e.starts_with("t.toml:1: key `mu_s`"), "{e}");
+    }
+
+    #[test]
+    fn track_and_window_keys_are_named_as_written() {
+        let e = refused("[model]\ntrack.sleeper_spacing_m = 0\n");
+        assert!(
+            e.starts_with("t.toml:2: key `model.track.sleeper_spacing_m`"),
+            "{e}"
+        );
+        let e = refused("[model]\ntrack.window.jump_bays = 9223372036854775807\n");
+        assert!(
+            e.starts_with("t.toml:2: key `model.track.window.jump_bays`"),
+            "{e}"
+        );
+        assert!(e.len() < 160, "{e}");
+        let e = refused("[model]\nstart_m = -1e300\n");
+        assert!(e.starts_with("t.toml:2: key `model.start_m`"), "{e}");
+        assert!(e.contains("-1e300 m"), "{e}");
+    }
+}
