@@ -155,8 +155,13 @@ fn encode(scenario_toml: &str, plant: &dyn Plant) -> Result<Vec<u8>, std::io::Er
 }
 
 /// Splits a file's bytes into (scenario TOML, core snapshot), checking magic, version,
-/// lengths and CRC.
-fn decode(bytes: &[u8], path: &str) -> Result<(String, Vec<u8>), SnapshotFileError> {
+/// lengths and CRC; `path` names the file in errors.
+///
+/// # Errors
+///
+/// A [`SnapshotFileError`]: not a snapshot file, other version, truncated, corrupt,
+/// scenario not UTF-8.
+pub fn decode(bytes: &[u8], path: &str) -> Result<(String, Vec<u8>), SnapshotFileError> {
     let length = || SnapshotFileError::Length { path: path.into() };
     if bytes.get(..FILE_MAGIC.len()) != Some(&FILE_MAGIC[..]) {
         return Err(SnapshotFileError::NotASnapshotFile { path: path.into() });

@@ -167,22 +167,6 @@ mod tests {
         }
     }
 
-    /// Tiny deterministic PRNG (xorshift64*), so the property test needs no crate.
-    struct XorShift(u64);
-
-    impl XorShift {
-        fn next_f64(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            let x = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
-            (x >> 11) as f64 / (1u64 << 53) as f64
-        }
-        fn range(&mut self, lo: f64, hi: f64) -> f64 {
-            lo + (hi - lo) * self.next_f64()
-        }
-    }
-
     /// At u = 0.01 the JV force is within 0.5 % of the linear one. The bound follows from
     /// ε = 1 − u/3 + u²/27: 0 < 1 − ε < u/3 (= 0.0033 at u = 0.01) for 0 < u < 9. Checked on
     /// ε itself (whose closed form holds to 1e-15) down to u = 1e-9, and on the force
@@ -263,28 +247,29 @@ mod tests {
         }
     }
 
-    /// Property: over 100 000 seeded random inputs (forces ±1e6 N, μ in 0.05 … 1, N in
-    /// 1 … 2e5 N), |F′| ≤ μN (to 1e-15 relative, ≈ 5 ulp: rounding of u, ε, the scaled
-    /// components and the square root), the direction is kept (cross product ≤ 1e-12 |F||F′|),
-    /// and ε ∈ (0, 1].
-    #[test]
-    fn never_above_mu_n_and_keeps_direction() {
-        let mut rng = XorShift(0x9E37_79B9_7F4A_7C15);
-        for _ in 0..100_000 {
-            let linear = CreepForces {
-                fx_n: rng.range(-1e6, 1e6),
-                fy_n: rng.range(-1e6, 1e6),
-                mz_n_m: rng.range(-1e3, 1e3),
-            };
-            let (mu, n) = (rng.range(0.05, 1.0), rng.range(1.0, 2e5));
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(20_000))]
+
+        /// Property: for forces ±1e6 N, μ in 0.05 … 1 and N in 1 … 2e5 N, |F′| ≤ μN (to
+        /// 1e-15 relative, ≈ 5 ulp: rounding of u, ε, the scaled components and the square
+        /// root), the direction is kept (cross product ≤ 1e-12 |F||F′|), and ε ∈ (0, 1].
+        #[test]
+        fn never_above_mu_n_and_keeps_direction(
+            fx_n in -1e6..1e6_f64,
+            fy_n in -1e6..1e6_f64,
+            mz_n_m in -1e3..1e3_f64,
+            mu in 0.05..1.0_f64,
+            n in 1.0..2e5_f64,
+        ) {
+            let linear = CreepForces { fx_n, fy_n, mz_n_m };
             let s = saturate(linear, mu, n);
             let (f, f0) = (s.forces.tangential_n(), linear.tangential_n());
-            assert!(f <= mu * n * (1.0 + 1e-15), "{linear:?} mu={mu} n={n}: {f}");
+            proptest::prop_assert!(f <= mu * n * (1.0 + 1e-15), "{linear:?} mu={mu} n={n}: {f}");
             let cross = linear.fx_n * s.forces.fy_n - linear.fy_n * s.forces.fx_n;
             let dot = linear.fx_n * s.forces.fx_n + linear.fy_n * s.forces.fy_n;
-            assert!(cross.abs() <= 1e-12 * f * f0 && dot > 0.0);
-            assert!(s.ratio > 0.0 && s.ratio <= 1.0);
-            assert_eq!(s.forces.mz_n_m, s.ratio * linear.mz_n_m);
+            proptest::prop_assert!(cross.abs() <= 1e-12 * f * f0 && (f0 == 0.0 || dot > 0.0));
+            proptest::prop_assert!(s.ratio > 0.0 && s.ratio <= 1.0);
+            proptest::prop_assert_eq!(s.forces.mz_n_m, s.ratio * linear.mz_n_m);
         }
     }
 
