@@ -109,7 +109,7 @@ pub fn before_build(s: &Scenario) -> Option<ScenarioError> {
     let g = &p.wagon.geometry;
     let reach_m = g.bogie_half_distance_m + g.half_wheelbase_m;
     let trail_m = p.start_m - reach_m;
-    if !(trail_m >= 0.0) {
+    if trail_m.is_nan() || trail_m < 0.0 {
         return Some(blame(
             s,
             "model.start_m",
