@@ -15,8 +15,9 @@ use crate::plant::Plant;
 use crate::plots::{self, RunSeries};
 use crate::run::stations::{CurveStations, wheelset_offsets_m};
 use crate::run::wheel_stats::DOMINANT_BAND_HZ;
-use crate::run::{RunOptions, RunResult, Summary, simulate};
+use crate::run::{RunOptions, RunPlan, RunResult, Summary, simulate};
 use crate::scenario::Scenario;
+use crate::show::num;
 use crate::snapshot_file;
 
 /// Arguments of `railslip run`.
@@ -28,7 +29,12 @@ pub struct RunArgs {
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// Rate of timeseries.csv, Hz (decimated from the step rate).
-    #[arg(long, default_value_t = 2000.0, value_name = "HZ")]
+    #[arg(
+        long,
+        default_value_t = 2000.0,
+        value_name = "HZ",
+        allow_hyphen_values = true
+    )]
     pub output_hz: f64,
     /// No progress bar.
     #[arg(long)]
@@ -89,7 +95,7 @@ pub fn run(args: &RunArgs, json: bool) -> Result<(), HostError> {
     if !(args.output_hz.is_finite() && args.output_hz > 0.0) {
         return Err(HostError::Usage(format!(
             "--output-hz {}: must be a positive number of Hz",
-            args.output_hz
+            num(args.output_hz)
         )));
     }
     let (scenario, plant) = match (&args.resume, &args.scenario) {
@@ -104,6 +110,22 @@ pub fn run(args: &RunArgs, json: bool) -> Result<(), HostError> {
             ));
         }
     };
+    let (start_m, speed_mps) = plant
+        .as_ref()
+        .map_or((scenario.params.start_m, scenario.params.speed_mps), |p| {
+            (p.output().distance_m, p.output().speed_mps)
+        });
+    let figures = args.steps.is_none() && plant.is_none();
+    RunPlan::new(
+        &scenario,
+        (start_m, speed_mps),
+        args.steps,
+        Some(args.output_hz),
+        figures,
+    )?;
+    if let Some(file) = &args.snapshot {
+        check_snapshot_path(file)?;
+    }
     let staging = Staging::create(&args.out)?;
     let result = run_into(&scenario, plant, args, staging.path());
     match result {
@@ -140,11 +162,12 @@ fn run_into(
         b.finish_and_clear();
     }
     let result = result?;
+    // NOTE: a resumed or fixed-step run covers part of the curve at most; figures need all.
+    write_outputs(scenario, &result, dir, args.steps.is_none() && !resumed)?;
+    // NOTE: after the outputs, so that a run whose outputs fail leaves no snapshot.
     if let Some(file) = &args.snapshot {
         snapshot_file::save(file, &scenario.to_toml(), result.plant.as_ref())?;
     }
-    // NOTE: a resumed or fixed-step run covers part of the curve at most; figures need all.
-    write_outputs(scenario, &result, dir, args.steps.is_none() && !resumed)?;
     Ok(result.summary)
 }
 
@@ -197,6 +220,26 @@ pub fn write_outputs(
     Ok(())
 }
 
+/// `--snapshot FILE` is written after the run: refuse up front a path that cannot take a
+/// file (a directory, or in a directory that does not exist).
+fn check_snapshot_path(file: &Path) -> Result<(), HostError> {
+    let bad = |why: &str| {
+        HostError::Usage(format!(
+            "--snapshot {}: {why}",
+            crate::show::excerpt(&file.display().to_string())
+        ))
+    };
+    if file.is_dir() {
+        return Err(bad("is a directory; give a file name"));
+    }
+    match file.parent() {
+        Some(d) if !d.as_os_str().is_empty() && !d.is_dir() => {
+            Err(bad("its directory does not exist"))
+        }
+        _ => Ok(()),
+    }
+}
+
 fn write_file(path: &Path, bytes: &[u8]) -> Result<(), HostError> {
     std::fs::write(path, bytes).map_err(|source| HostError::write(path, source))
 }
@@ -218,6 +261,10 @@ fn progress_bar(quiet: bool, name: &str) -> Option<indicatif::ProgressBar> {
 }
 
 /// A staging directory beside the output directory, moved into place on success.
+///
+/// Dropping it removes whatever is left of it, so an early return, an error or a panic
+/// (which unwinds through the drop) never leaves `.<name>.partial-<pid>` behind; after a
+/// [`commit`](Self::commit) nothing is left to remove.
 #[derive(Debug)]
 pub struct Staging {
     tmp: PathBuf,
@@ -264,11 +311,7 @@ impl Staging {
     ///
     /// [`HostError::Write`] if the move fails (the staging directory is then removed).
     pub fn commit(self) -> Result<(), HostError> {
-        let result = self.move_into_place();
-        if result.is_err() {
-            let _ = std::fs::remove_dir_all(&self.tmp);
-        }
-        result
+        self.move_into_place()
     }
 
     fn move_into_place(&self) -> Result<(), HostError> {
@@ -286,7 +329,43 @@ impl Staging {
     }
 
     /// Removes the staging directory and everything in it.
-    pub fn discard(self) {
+    pub fn discard(self) {}
+}
+
+impl Drop for Staging {
+    fn drop(&mut self) {
+        // NOTE: after a successful commit the directory is gone and this fails harmlessly.
         let _ = std::fs::remove_dir_all(&self.tmp);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_panic_while_writing_leaves_no_staging_directory() {
+        let parent = std::env::temp_dir().join(format!("railslip-staging-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&parent);
+        std::fs::create_dir_all(&parent).unwrap();
+        let target = parent.join("out");
+        let caught = std::panic::catch_unwind(|| {
+            let staging = Staging::create(&target).unwrap();
+            std::fs::write(staging.path().join("summary.json"), "{}").unwrap();
+            panic!("an internal bug while writing");
+        });
+        assert!(caught.is_err());
+        let left: Vec<_> = std::fs::read_dir(&parent).unwrap().collect();
+        assert!(left.is_empty(), "left behind: {left:?}");
+        let staging = Staging::create(&target).unwrap();
+        std::fs::write(staging.path().join("summary.json"), "{}").unwrap();
+        staging.commit().unwrap();
+        assert!(target.join("summary.json").exists());
+        let names: Vec<_> = std::fs::read_dir(&parent)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(names, ["out"]);
+        std::fs::remove_dir_all(&parent).unwrap();
     }
 }

@@ -8,16 +8,14 @@
 //! - The vertical **pinned-pinned frequency**: the rail's bending wave with nodes at the
 //!   sleepers, which only a mode set of more than two modes per bay carries.
 //!
-//! Both on the simulation's window: `railslip_core::sim::PaperSim`'s 30 bays.
+//! Both on the simulation's window of [`WINDOW_BAYS`] bays.
 
 use railslip_core::track::TrackParams;
 use serde::Serialize;
 
 use crate::HostError;
+use crate::plant::WINDOW_BAYS;
 use crate::track_analysis::{self as ta, Direction, Position};
-
-/// Bays of the simulation's track window (`Simulation<_, 29>`: 29 sleepers, 30 bays).
-pub const SIMULATION_BAYS: usize = 30;
 
 /// The point load of the deflection difference, N: about the paper wagon's static wheel
 /// load (26.5 t axle).
@@ -40,7 +38,7 @@ pub struct TrackMeasures {
 ///
 /// [`HostError::Usage`] for a mode count the analysis does not build.
 pub fn track_measures(modes: usize, params: TrackParams) -> Result<TrackMeasures, HostError> {
-    let model = ta::build_model(modes, SIMULATION_BAYS, params)?;
+    let model = ta::build_model(modes, WINDOW_BAYS, params)?;
     let at = |p: Position| {
         let xi = p.window_coordinate_m(&model);
         ta::static_deflection(&model, Direction::Vertical, xi, DEFLECTION_LOAD_N)

@@ -14,6 +14,9 @@ use railslip_core::sim::{
 /// at 128 and 5.0e-5 s at 256; a larger step is refused with the largest stable `step_s`.
 pub const MODE_COUNTS: [usize; 4] = [32, 64, 128, 256];
 
+/// Sleeper bays in the track window of every built size (29 sleepers).
+pub const WINDOW_BAYS: usize = 30;
+
 /// A running simulation, whatever its size.
 pub trait Plant: Send {
     /// Advances one step. See [`Simulation::step`].
@@ -109,7 +112,7 @@ pub fn build(
         p: SimParams,
         t: &ContactTable,
     ) -> Result<Box<dyn Plant>, ConfigError> {
-        Ok(Box::new(Simulation::<M, 29>::new(p, t)?))
+        Ok(Box::new(Simulation::<M, { WINDOW_BAYS - 1 }>::new(p, t)?))
     }
     Some(match modes {
         32 => boxed::<32>(params, table),
