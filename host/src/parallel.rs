@@ -6,6 +6,10 @@
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+/// Stack of each worker thread, bytes: a simulation of the largest mode count is built on
+/// it by value before it is boxed.
+const WORKER_STACK_BYTES: usize = 64 << 20;
+
 /// `f` of every item on `jobs` threads, in item order. After the first error no further
 /// item is started (those running finish); the error of the lowest failed item is returned.
 ///
@@ -25,19 +29,28 @@ where
     let next = AtomicUsize::new(0);
     let slots: Mutex<Vec<Option<Result<R, E>>>> =
         Mutex::new((0..items.len()).map(|_| None).collect());
+    let work = || {
+        loop {
+            let k = next.fetch_add(1, Ordering::Relaxed);
+            let Some(item) = items.get(k) else { break };
+            let r = f(item);
+            if r.is_err() {
+                next.store(items.len(), Ordering::Relaxed);
+            }
+            slots.lock().unwrap_or_else(|p| p.into_inner())[k] = Some(r);
+        }
+    };
     std::thread::scope(|scope| {
+        let mut started = 0;
         for _ in 0..jobs.clamp(1, items.len().max(1)) {
-            scope.spawn(|| {
-                loop {
-                    let k = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(item) = items.get(k) else { break };
-                    let r = f(item);
-                    if r.is_err() {
-                        next.store(items.len(), Ordering::Relaxed);
-                    }
-                    slots.lock().unwrap_or_else(|p| p.into_inner())[k] = Some(r);
-                }
-            });
+            // NOTE: the largest plants (256 modes) are built by value on the worker's stack.
+            let worker = std::thread::Builder::new().stack_size(WORKER_STACK_BYTES);
+            if worker.spawn_scoped(scope, work).is_ok() {
+                started += 1;
+            }
+        }
+        if started == 0 {
+            work();
         }
     });
     // NOTE: items never started (after an error) are `None`; an earlier `Err` precedes them.

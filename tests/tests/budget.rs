@@ -41,7 +41,7 @@ fn json_keys_are_consistent() {
     assert_eq!(v["fits"].as_bool(), Some(margin >= 2.0), "{v}");
     assert_eq!(v["steps"], 3000);
     assert_eq!(v["scenario"], "paper-240m");
-    assert_eq!(v["modes"], 32);
+    assert_eq!(v["modes"], railslip::scenario::spec::SCENARIO_MODES);
     let mean = num(&v, "mean_ns");
     assert!(mean >= 1.0 && mean <= max as f64, "{v}");
 }

@@ -44,7 +44,13 @@ fn default_is_converged(name: &str) {
     let points: Vec<Point> = std::thread::scope(|scope| {
         let handles: Vec<_> = resolutions
             .iter()
-            .map(|r| scope.spawn(|| point(&base, *r)))
+            .map(|r| {
+                // NOTE: 256-mode plants are built by value on the thread's stack.
+                std::thread::Builder::new()
+                    .stack_size(64 << 20)
+                    .spawn_scoped(scope, || point(&base, *r))
+                    .expect("run thread")
+            })
             .collect();
         handles
             .into_iter()

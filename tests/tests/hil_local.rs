@@ -25,7 +25,9 @@ const PUBLISH_HZ: u64 = 400;
 const D: u64 = STEP_HZ / PUBLISH_HZ;
 
 fn plant() -> Box<dyn Plant> {
+    // NOTE: the 32-mode plant, the real-time size (the loop is under test, not the physics).
     let mut s = Scenario::resolve("paper-240m").expect("scenario");
+    s.spec.modes = 32;
     s.params.step_s = 1.0 / STEP_HZ as f64;
     s.build().expect("plant")
 }

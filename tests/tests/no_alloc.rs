@@ -85,7 +85,7 @@ fn the_counter_sees_allocations() {
 #[test]
 fn ten_thousand_steps_of_the_full_model_allocate_nothing() {
     let mut plant = paper();
-    assert_eq!(plant.modes(), 32);
+    assert_eq!(plant.modes(), railslip::scenario::spec::SCENARIO_MODES);
     let counts = allocations_in(|| {
         for _ in 0..10_000 {
             plant.step().expect("step");

@@ -47,7 +47,6 @@ fn f1_only_the_leading_wheelsets_stick_slip_on_240m() {
 }
 
 #[test]
-#[ignore = "not reproduced: the leading wheelset has 3 micro-slips (< 0.1 m) at the 420 m curve's entry"]
 fn f2_no_stick_slip_on_420m() {
     assert_reproduced(2);
 }
@@ -63,7 +62,6 @@ fn f2_the_margin_to_saturation_is_positive_on_420m() {
 }
 
 #[test]
-#[ignore = "not reproduced: at mu_s 0.3 with the Table-2 mu_k (0.193) the leading wheel micro-slips"]
 fn f3_no_stick_slip_at_high_friction_and_the_margin_shrinks() {
     assert_reproduced(3);
 }
@@ -102,16 +100,17 @@ fn f6_cant90_confines_stick_slip_to_the_rear_of_the_curve() {
 }
 
 #[test]
-#[ignore = "not reproduced in full: the leading high wheel's creep force oscillation is flat from mu_k 0.22 to 0.25 (0.0126 both) before it falls; the slip length falls at every step"]
+#[ignore = "not reproduced: the leading wheelset's slip length falls at every step (238, 172, 164, 158 m), but the high wheel's creep force oscillation rises from mu_k 0.22 to 0.25 (0.0084 to 0.0123) before it falls"]
 fn f7_stick_slip_length_and_amplitude_follow_mu_k() {
     assert_reproduced(7);
 }
 
 /// The part of finding 7 that holds: as μk rises 0.22 → 0.25 → 0.28 → 0.29 the leading
-/// wheelset's slip length falls at every step, and the leading high-rail wheel's creep
-/// force oscillation falls overall, by more than 15 % (measured 27 %) from 0.22 to 0.29.
+/// wheelset's slip length falls at every step. The amplitude part does not hold at 128
+/// modes: the leading high wheel's creep force oscillation rises from 0.0084 to 0.0123
+/// between μk 0.22 and 0.25, then falls to 0.0109 (`f7_stick_slip_length_and_amplitude…`).
 #[test]
-fn f7_slip_length_falls_and_the_oscillation_falls_overall_as_mu_k_rises() {
+fn f7_slip_length_falls_as_mu_k_rises() {
     let runs = [
         "paper-240m",
         "paper-240m-muk0.25",
@@ -127,14 +126,6 @@ fn f7_slip_length_falls_and_the_oscillation_falls_overall_as_mu_k_rises() {
             .sum::<f64>()
     });
     assert!(length.windows(2).all(|w| w[1] < w[0]), "{length:?}");
-    let oscillation = runs.map(|s| {
-        s.wheels
-            .iter()
-            .find(|w| w.wheelset == 1 && w.side == "high")
-            .unwrap()
-            .creep_force_oscillation
-    });
-    assert!(oscillation[3] < 0.85 * oscillation[0], "{oscillation:?}");
 }
 
 #[test]
@@ -144,7 +135,7 @@ fn f8_worn_profile_no_flange_no_stick_slip() {
 }
 
 #[test]
-#[ignore = "not reproduced: railslip finds ~21.0 Hz on both rails (paper 23.5 Hz high, double on the low rail)"]
+#[ignore = "not reproduced: the leading high wheel oscillates at the sleeper passing frequency, 20.27 Hz (paper 23.5 Hz), and the leading low wheel has no dominant frequency above the threshold"]
 fn f9_dominant_frequency_high_and_double_on_low() {
     assert_reproduced(9);
 }

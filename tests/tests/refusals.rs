@@ -95,7 +95,7 @@ fn step_counts_and_records_beyond_the_limits_are_refused_before_the_run() {
         ),
         ("10000000000", &["--steps 10000000000", "1e9 steps"][..]),
         (
-            "100000000",
+            "500000000",
             &["--output-hz 2000", "MiB", "RAILSLIP_MAX_MEMORY_MIB"][..],
         ),
     ] {
@@ -231,7 +231,7 @@ fn scenario_values_are_refused_at_the_key_and_line_the_user_wrote() {
         (
             "crawl",
             "speed_kmh = 1e-300\n",
-            &["crawl.toml", "RAILSLIP_MAX_STEPS"],
+            &["crawl.toml", "speed_kmh", "out of range"],
         ),
     ];
     let mut keep: Vec<String> = Vec::new();

@@ -64,7 +64,8 @@ fn a_fixed_step_run_writes_a_consistent_summary_and_time_series() {
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(s, file, "stdout and summary.json agree");
     assert_eq!(s["steps"], 2000);
-    assert!((s["sim_s"].as_f64().unwrap() - 0.2).abs() < 1e-12);
+    let h = railslip::scenario::spec::SCENARIO_STEP_S;
+    assert!((s["sim_s"].as_f64().unwrap() - 2000.0 * h).abs() < 1e-12);
     let v = s["speed_m_s"].as_f64().unwrap();
     assert!((v - 50.0 / 3.6).abs() < 1e-12);
     assert!((s["sleeper_passing_hz"].as_f64().unwrap() - v / 0.685).abs() < 1e-9);
@@ -95,14 +96,15 @@ fn a_fixed_step_run_writes_a_consistent_summary_and_time_series() {
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
         .collect();
-    // 0.2 s at 2 kHz.
-    assert_eq!(rows.len(), 400);
+    // 2000 steps at 2 kHz.
+    assert_eq!(rows.len() as f64, (2000.0 * h * 2000.0).round());
     let dt = rows[1][1] - rows[0][1];
     assert!((dt - 5e-4).abs() < 1e-12, "{dt}");
     // Distance advances at the running speed.
-    assert!(((rows[399][0] - rows[0][0]) / (rows[399][1] - rows[0][1]) - v).abs() < 1e-6);
+    let last = rows.len() - 1;
+    assert!(((rows[last][0] - rows[0][0]) / (rows[last][1] - rows[0][1]) - v).abs() < 1e-6);
     // Wagon weight is carried: the eight normal forces sum to about m g.
-    let total: f64 = (0..8).map(|w| rows[399][2 + 6 * w]).sum();
+    let total: f64 = (0..8).map(|w| rows[last][2 + 6 * w]).sum();
     assert!((total / (105_900.0 * 9.81) - 1.0).abs() < 0.02, "{total}");
     // Two identical runs, identical hash.
     let out2 = dir.join("out2");
@@ -232,7 +234,7 @@ fn bad_scenarios_name_file_line_and_key_and_leave_nothing() {
 fn more_modes_run_at_a_smaller_step_and_are_refused_at_the_default() {
     let dir = scratch("modes");
     let file = dir.join("m128.toml");
-    std::fs::write(&file, "modes = 128\n").unwrap();
+    std::fs::write(&file, "modes = 128\nstep_s = 1e-4\n").unwrap();
     let out = dir.join("out");
     let err = railslip_rejects(&[
         "run",
@@ -241,7 +243,7 @@ fn more_modes_run_at_a_smaller_step_and_are_refused_at_the_default() {
         out.to_str().unwrap(),
     ]);
     assert!(
-        err.contains("step_s") && err.contains("use step_s <"),
+        err.contains("step_s") && err.contains("use step_s ≤"),
         "{err}"
     );
     std::fs::write(&file, "modes = 128\nstep_s = 5e-5\n").unwrap();

@@ -153,7 +153,7 @@ fn bad_snapshots_are_refused_and_change_nothing() {
         "snapshot format version 2, this build reads version 1"
     );
     let mut other_config = p;
-    other_config.speed_mps *= 0.5;
+    other_config.speed_mps *= 1.1;
     let e = sim(other_config, &t)
         .restore(&good)
         .expect_err("other config");

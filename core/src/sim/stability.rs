@@ -121,13 +121,18 @@ enum Wrt {
 /// Relative displacement step of the central differences, m or rad.
 const DQ: f64 = 1e-9;
 
-/// Creepage step of the central differences (the velocity step is this times the speed).
-/// 1e-6 is deep inside Kalker's linear range of any real contact (full slip needs about
-/// 1e-2 on the paper's wheels), so the derivative is the linear creep damping; a contact
-/// whose friction limit is below the creep force at this creepage (μ below about 1e-4)
-/// counts as saturated, since its force, and so any oscillation the explicit damping
-/// could feed, cannot exceed μ·N.
+/// Creepage step of the central differences (the velocity step is this times the speed,
+/// but at least [`DV_MIN_MPS`]). 1e-6 is deep inside Kalker's linear range of any real
+/// contact (full slip needs about 1e-2 on the paper's wheels), so the derivative is the
+/// linear creep damping.
 const DV_PER_SPEED: f64 = 1e-6;
+
+/// The smallest velocity step, m/s. The derivative is then the secant over ±1 µm/s: a
+/// contact whose friction limit μ·N is reached within that (a near-frictionless contact,
+/// or a crawl of millimetres per second) counts with the damping it can actually exert,
+/// since an oscillation of the explicit damping is bounded by μ·N and one below 1 µm/s
+/// moves nothing.
+const DV_MIN_MPS: f64 = 1e-6;
 
 /// The DOFs a wheelset's contacts act on: its three translations and its wheels' roll,
 /// spin and yaw.
@@ -253,7 +258,7 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
                 DQ
             }
             Wrt::Velocity => {
-                let dv = DV_PER_SPEED * self.state.speed_mps;
+                let dv = (DV_PER_SPEED * self.state.speed_mps).max(DV_MIN_MPS);
                 plus.v[j] += dv;
                 minus.v[j] -= dv;
                 dv
@@ -368,7 +373,7 @@ fn largest_symmetric_eigen(a: &[[f64; CONTACT_DOFS]; CONTACT_DOFS]) -> (f64, [f6
             }
         }
         let norm = libm::sqrt(y.iter().map(|v| v * v).sum::<f64>());
-        if !(norm > 0.0) {
+        if norm.is_nan() || norm <= 0.0 {
             break;
         }
         for (xi, yi) in x.iter_mut().zip(y.iter()) {

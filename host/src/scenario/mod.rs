@@ -377,6 +377,9 @@ impl Scenario {
         match e {
             ConfigError::StepTooLarge { .. } => self.error_at("step_s", e.to_string()),
             ConfigError::SpeedTooLow { .. } => self.error_at("speed_kmh", e.to_string()),
+            ConfigError::Track(TrackError::StepTooLarge { .. }) => {
+                self.error_at("step_s", e.to_string())
+            }
             ConfigError::Param(p) | ConfigError::Track(TrackError::Param(p)) => {
                 checks::blame(self, &checks::key_for(self, p.name), e.to_string())
             }
