@@ -28,6 +28,11 @@ pub struct HilArgs {
     /// Simulation steps per second, H; the step is 1/H s (overrides the scenario's).
     #[arg(long, default_value_t = 10_000)]
     pub step_hz: u64,
+    /// Modes per rail field (overrides the scenario's). The default, 32, is the real-time
+    /// plant of the firmware; 128 (the scenarios' resolution, README "Resolution and
+    /// convergence") needs --step-hz 20000 or more.
+    #[arg(long, default_value_t = HIL_MODES)]
+    pub modes: usize,
     /// Contact-frame publish rate, P (H must be a multiple of it).
     #[arg(long, default_value_t = 100)]
     pub publish_hz: u64,
@@ -118,9 +123,13 @@ impl Report for HilReport {
     }
 }
 
-/// The scenario's plant with step 1/H.
-fn build_plant(scenario: &str, step_hz: u64) -> Result<Box<dyn Plant>, HostError> {
-    let mut s = Scenario::resolve(scenario)?;
+/// Modes per rail field of the HIL plant unless `--modes` says otherwise: the 32-mode
+/// plant runs the paper case at 10 kHz well inside real time.
+pub const HIL_MODES: usize = 32;
+
+/// The scenario's plant with step 1/H and `modes` modes per field.
+fn build_plant(scenario: &str, step_hz: u64, modes: usize) -> Result<Box<dyn Plant>, HostError> {
+    let mut s = Scenario::resolve(scenario)?.with("modes", &modes.to_string())?;
     s.params.step_s = 1.0 / step_hz as f64;
     s.build()
 }
@@ -149,7 +158,7 @@ pub fn hil(args: &HilArgs, json: bool) -> Result<(), HostError> {
     config.check()?;
     // NOTE: the interface first, so that a missing one fails before the plant is built.
     let bus = SocketCan::open(&args.iface).map_err(HilError::from)?;
-    let plant = build_plant(&args.scenario, args.step_hz)?;
+    let plant = build_plant(&args.scenario, args.step_hz, args.modes)?;
     let stop = stop_flag()?;
     let report = hil::run(&config, plant, bus, &stop)?;
     emit(&report, json)?;
