@@ -63,6 +63,14 @@ pub struct Saturated {
     pub saturated: bool,
 }
 
+/// Whether `linear` saturates at `mu`·`normal_n`: [`saturate`]'s `saturated`, bit for bit,
+/// without forming the forces (u = |F|/(μN) ≥ 3; false without contact or friction, and
+/// for NaN).
+pub fn saturates(linear: CreepForces, mu: f64, normal_n: f64) -> bool {
+    let limit_n = mu * normal_n;
+    normal_n > 0.0 && limit_n > 0.0 && linear.tangential_n() / limit_n >= 3.0
+}
+
 /// Johnson–Vermeulen saturation of `linear` to `mu` (μ, dimensionless) times `normal_n`
 /// (N, in newtons). Infallible: for the step path, with μ validated by the caller.
 ///

@@ -70,7 +70,7 @@
 use libm::exp;
 
 use super::kalker::CreepForces;
-use super::saturation::saturate;
+use super::saturation::{saturate, saturates};
 use crate::{ParamError, ValidRange};
 
 /// Default decay B of the falling-friction law, in s/m: the middle of the 0.2–0.6 s/m range
@@ -354,9 +354,7 @@ impl StickSlipState {
                     // Onset: the stick force reaches μs N.
                     Adhesion::Stick => stick.saturated,
                     // Re-adhesion only once the linear force would not saturate at μk.
-                    Adhesion::Slip => {
-                        stick.saturated || saturate(linear, mu_kinetic, normal_n).saturated
-                    }
+                    Adhesion::Slip => stick.saturated || saturates(linear, mu_kinetic, normal_n),
                 };
                 if slides {
                     (

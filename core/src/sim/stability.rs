@@ -47,7 +47,6 @@
 //! gives the lowest speed at the given step.
 
 use super::Simulation;
-use super::output::WHEELS;
 use super::step::{Predicted, SIDES, add_wheel_forces};
 use crate::wagon::assembly::element_forces;
 use crate::wagon::dof::{self, DofIndex, Translation, WAGON_DOF, WheelsetId};
@@ -146,17 +145,23 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
     /// ρ of the wagon-side terms ([`ExplicitTerm::Elements`], [`ExplicitTerm::Creep`]) at
     /// the current state and step (module doc). Fixed cost: 156 + 144 force evaluations.
     pub fn explicit_ratios(&self) -> [TermRatio; 2] {
-        [self.elements_ratio(), self.creep_ratio()]
+        let frames = wagon_frames(
+            &self.alignment,
+            &self.params.wagon.geometry,
+            self.state.distance_m,
+            self.state.speed_mps,
+        );
+        [self.elements_ratio(&frames), self.creep_ratio(&frames)]
     }
 
     /// The elements' ρ, bounded by the largest Gershgorin row sum over all 78 DOFs.
-    fn elements_ratio(&self) -> TermRatio {
+    fn elements_ratio(&self, frames: &WagonFrames) -> TermRatio {
         let h = self.params.step_s;
         let mut rows = [0.0; WAGON_DOF];
         let mut stiff = [0.0; WAGON_DOF];
         for j in 0..WAGON_DOF {
-            let k_col = self.derivative(j, Wrt::Displacement, 0.25 * h * h);
-            let c_col = self.derivative(j, Wrt::Velocity, 0.5 * h);
+            let k_col = self.derivative(frames, j, Wrt::Displacement, 0.25 * h * h);
+            let c_col = self.derivative(frames, j, Wrt::Velocity, 0.5 * h);
             // NOTE: |A_ij + A_ji|/2 ≤ (|A_ij| + |A_ji|)/2: half of each entry to row i and
             // half to row j bounds the symmetric part's row sums.
             for i in 0..WAGON_DOF {
@@ -185,7 +190,7 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
     /// The contacts' ρ: the contact forces of a wheelset depend only on its own nine
     /// DOFs, so the mass-scaled matrix is block-diagonal and each 9 × 9 block's largest
     /// eigenvalue (of its symmetric part) is found exactly, by shifted power iteration.
-    fn creep_ratio(&self) -> TermRatio {
+    fn creep_ratio(&self, frames: &WagonFrames) -> TermRatio {
         let h = self.params.step_s;
         let mut worst = TermRatio {
             term: ExplicitTerm::Creep,
@@ -198,8 +203,8 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
             let mut k = [[0.0; CONTACT_DOFS]; CONTACT_DOFS];
             let mut c = [[0.0; CONTACT_DOFS]; CONTACT_DOFS];
             for (b, &j) in dofs.iter().enumerate() {
-                let k_col = self.derivative(j, Wrt::Displacement, 0.25 * h * h);
-                let c_col = self.derivative(j, Wrt::Velocity, 0.5 * h);
+                let k_col = self.derivative(frames, j, Wrt::Displacement, 0.25 * h * h);
+                let c_col = self.derivative(frames, j, Wrt::Velocity, 0.5 * h);
                 for (a, &i) in dofs.iter().enumerate() {
                     let s = libm::sqrt(self.inverse_mass[i] * self.inverse_mass[j]);
                     k[a][b] = k_col[1][i] * s;
@@ -234,13 +239,13 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
 
     /// −∂F/∂x_j·`scale` of both force groups ([`Self::explicit_forces`]), by central
     /// differences in the displacement or velocity of DOF `j`.
-    fn derivative(&self, j: usize, wrt: Wrt, scale: f64) -> [[f64; WAGON_DOF]; 2] {
-        let frames = wagon_frames(
-            &self.alignment,
-            &self.params.wagon.geometry,
-            self.state.distance_m,
-            self.state.speed_mps,
-        );
+    fn derivative(
+        &self,
+        frames: &WagonFrames,
+        j: usize,
+        wrt: Wrt,
+        scale: f64,
+    ) -> [[f64; WAGON_DOF]; 2] {
         let (mut plus, mut minus) = (
             Predicted {
                 q: self.state.q,
@@ -264,8 +269,8 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
                 dv
             }
         };
-        let fp = self.explicit_forces(&plus, &frames);
-        let fm = self.explicit_forces(&minus, &frames);
+        let fp = self.explicit_forces(&plus, frames);
+        let fm = self.explicit_forces(&minus, frames);
         let mut out = [[0.0; WAGON_DOF]; 2];
         for t in 0..2 {
             for i in 0..WAGON_DOF {
@@ -309,7 +314,6 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
                 add_wheel_forces(i, &f, &mut contacts);
             }
         }
-        debug_assert_eq!(WHEELS, 8);
         [elements, contacts]
     }
 }
