@@ -8,9 +8,12 @@
 //! 3. [`kalker`]: the linear creep coefficients and the linear creep forces;
 //! 4. [`saturation`]: Johnson–Vermeulen (Shen–Hedrick–Elkins) saturation to μN;
 //! 5. [`stick_slip`]: the per-contact stick–slip state machine, or the smooth
-//!    falling-friction law.
+//!    falling-friction law;
+//! 6. [`equivalent`]: for a wheel with tread and flange points, whether each point meets
+//!    friction on its own or the wheel does as one equivalent contact.
 
 pub mod elliptic;
+pub mod equivalent;
 pub mod hertz;
 pub mod kalker;
 mod kalker_table;

@@ -295,6 +295,11 @@ pub struct TangentialForce {
     /// (sticking) or μk (sliding) for the stick–slip law, μ(w) for the falling law; μs
     /// without contact.
     pub mu: f64,
+    /// The factor the linear forces were multiplied by, `forces = scale · linear`,
+    /// dimensionless in [0, 1]: JV's ε while sticking, μk N/|F_lin| while sliding, 0 without
+    /// contact. The equivalent single contact of a two-point wheel applies it to each point
+    /// (`super::equivalent`).
+    pub scale: f64,
 }
 
 impl StickSlipState {
@@ -341,9 +346,10 @@ impl StickSlipState {
                 transition: None,
                 saturation_n: 0.0,
                 mu: mu_s,
+                scale: 0.0,
             };
         }
-        let (forces, adhesion, mu) = match *law {
+        let (forces, scale, adhesion, mu) = match *law {
             FrictionLaw::StickSlip {
                 mu_static,
                 mu_kinetic,
@@ -357,13 +363,10 @@ impl StickSlipState {
                     Adhesion::Slip => stick.saturated || saturates(linear, mu_kinetic, normal_n),
                 };
                 if slides {
-                    (
-                        sliding(linear, mu_kinetic * normal_n),
-                        Adhesion::Slip,
-                        mu_kinetic,
-                    )
+                    let scale = sliding_scale(linear, mu_kinetic * normal_n);
+                    (linear.scaled(scale), scale, Adhesion::Slip, mu_kinetic)
                 } else {
-                    (stick.forces, Adhesion::Stick, mu_static)
+                    (stick.forces, stick.ratio, Adhesion::Stick, mu_static)
                 }
             }
             FrictionLaw::FallingFriction {
@@ -379,7 +382,7 @@ impl StickSlipState {
                 } else {
                     Adhesion::Stick
                 };
-                (s.forces, adhesion, mu)
+                (s.forces, s.ratio, adhesion, mu)
             }
         };
         let transition = match (self.adhesion, adhesion) {
@@ -394,19 +397,17 @@ impl StickSlipState {
             transition,
             saturation_n: mu_s * normal_n,
             mu,
+            scale,
         }
     }
 }
 
-/// The sliding force: `linear` rescaled to resultant `limit_n` (N), moment alike.
-fn sliding(linear: CreepForces, limit_n: f64) -> CreepForces {
+/// The factor that rescales `linear` to the sliding force of resultant `limit_n` (N),
+/// moment alike.
+fn sliding_scale(linear: CreepForces, limit_n: f64) -> f64 {
     let f = linear.tangential_n();
     // Only reached with u ≥ 3, so f > 0; the guard keeps a degenerate call free of 0/0.
-    if f > 0.0 {
-        linear.scaled(limit_n / f)
-    } else {
-        CreepForces::ZERO
-    }
+    if f > 0.0 { limit_n / f } else { 0.0 }
 }
 
 #[cfg(test)]

@@ -11,6 +11,7 @@
 //! is outside Hertz theory. Its lateral relative curvature is floored at
 //! [`MIN_LATERAL_RELATIVE_PER_M`], which keeps the ellipse finite and long laterally.
 
+use super::output::{FLANGE, TREAD};
 use crate::ParamError;
 use crate::contact::hertz::{Curvatures, Elastic, HertzContact};
 use crate::contact::kalker::KalkerCoefficients;
@@ -83,11 +84,6 @@ impl PointLaw {
         }
     }
 }
-
-/// Index of a node's point: 0 tread, 1 flange.
-pub const TREAD: usize = 0;
-/// See [`TREAD`].
-pub const FLANGE: usize = 1;
 
 /// Per side, node and point, the [`PointLaw`]. Where a point is absent at a node, the law
 /// of the nearest node that has it stands in, so interpolation next to a point that fades

@@ -67,7 +67,7 @@ pub use self::contact_laws::{ContactLaws, MIN_LATERAL_RELATIVE_PER_M, PointLaw};
 pub use self::energy::Energy;
 pub use self::error::{ConfigError, Divergence, StepError};
 pub use self::hash::StateHasher;
-pub use self::output::{StepOutput, WHEELS, WheelOutput};
+pub use self::output::{FLANGE, PointOutput, StepOutput, TREAD, WHEELS, WheelOutput};
 pub use self::params::{DEFAULT_STEP_S, SPEED_RANGE_MPS, STEP_RANGE_S, SimParams};
 #[cfg(feature = "serde")]
 pub use self::snapshot::SnapshotError;

@@ -4,6 +4,7 @@
 use crate::ParamError;
 use crate::ValidRange;
 use crate::alignment::CurveParams;
+use crate::contact::equivalent::SaturationRule;
 use crate::contact::hertz::Elastic;
 use crate::contact::stick_slip::FrictionLaw;
 use crate::params::WagonParams;
@@ -39,6 +40,10 @@ pub struct SimParams {
     pub curve: CurveParams,
     /// Wheel–rail friction law. Default: stick–slip with μs = 0.3, μk = 0.22 (the paper).
     pub friction: FrictionLaw,
+    /// What a two-point wheel's friction limit applies to: each point, or the wheel as one
+    /// equivalent contact. Default [`SaturationRule::Wheel`], the paper's look-up-table
+    /// contact (`crate::contact::equivalent`).
+    pub saturation: SaturationRule,
     /// Wheel and rail steel. Default E = 2.06e11 Pa, ν = 0.3.
     pub elastic: Elastic,
     /// Running speed, m/s. Default 50 km/h.
@@ -64,6 +69,7 @@ impl SimParams {
                 mu_static: 0.3,
                 mu_kinetic: 0.22,
             },
+            saturation: SaturationRule::Wheel,
             elastic: Elastic::STEEL,
             speed_mps: 50.0 / 3.6,
             step_s: DEFAULT_STEP_S,

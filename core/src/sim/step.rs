@@ -6,6 +6,7 @@ use super::output::{StepOutput, WHEELS};
 use super::wheel_contact::{
     self, ContactConditions, RailMotion, TableLookup, WheelForces, WheelMotion,
 };
+use crate::contact::kalker::CreepForces;
 use crate::contact::stick_slip::StickSlipState;
 use crate::contact::table::Side;
 use crate::track::Rail;
@@ -182,7 +183,7 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
             &rail_motion,
             cond,
             stat,
-            &self.state.law,
+            (&self.state.law, self.params.saturation),
             friction,
             lateral_prev,
         )
@@ -274,9 +275,16 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
         for (i, c) in contacts.iter().enumerate() {
             let mut o = c.output;
             let w = self.static_load_n[i];
-            // NOTE: √(x² + y²), not `hypot`: the values are far from overflow and underflow, and
-            // libm's scaled `hypot` costs several times as much on the step path.
-            o.creep_force_factor = libm::sqrt(o.fx_n * o.fx_n + o.fy_n * o.fy_n) / w;
+            o.creep_force_factor = o.tangential_n / w;
+            for p in &mut o.points {
+                let f = CreepForces {
+                    fx_n: p.fx_n,
+                    fy_n: p.fy_n,
+                    mz_n_m: p.mz_n_m,
+                };
+                p.creep_force_factor = f.tangential_n() / w;
+                p.saturation_value = mu_s * p.normal_n / w;
+            }
             o.saturation_value = mu_s * o.normal_n / w;
             self.output.wheels[i] = o;
         }

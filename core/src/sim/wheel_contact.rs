@@ -47,11 +47,19 @@
 //! force at the same point; the vertical force's lateral offset on the head twists it. The
 //! spin moment's reaction on the rail is neglected (it is tiny against the rail's torsional
 //! stiffness).
+//!
+//! ## Friction of a two-point wheel
+//!
+//! Each point's normal force and linear Kalker forces come first; friction is then applied
+//! per point or to the wheel as one equivalent contact, as the scenario's
+//! [`SaturationRule`] says (`crate::contact::equivalent`). The wheel's reported tangential
+//! force is the points' forces resolved into the track frame and summed.
 
-use super::contact_laws::{ContactLaws, FLANGE, PointLaw, TREAD};
-use super::output::WheelOutput;
+use super::contact_laws::{ContactLaws, PointLaw};
+use super::output::{FLANGE, PointOutput, TREAD, WheelOutput};
+use crate::contact::equivalent::{self, PointLinear, SaturationRule};
 use crate::contact::kalker::{self, CreepForces, Creepage};
-use crate::contact::stick_slip::{FrictionLaw, StickSlipState};
+use crate::contact::stick_slip::{Adhesion, FrictionLaw, StickSlipState, TangentialForce};
 use crate::contact::table::{ContactGeometry, ContactPoint, ContactTable, Side, WheelsetPose};
 use crate::track::{RailContactPoint, RailLoad};
 
@@ -228,8 +236,9 @@ impl TableLookup {
 }
 
 /// Evaluates one wheel at its looked-up geometry (`lookup`, from [`shift_m`] of the same
-/// `wheel`, `rail` and `stat`). `friction` holds the tread and flange points' states and is
-/// advanced. See the module docs for the equations.
+/// `wheel`, `rail` and `stat`). `friction` holds the tread and flange points' states (under
+/// [`SaturationRule::Wheel`] the tread slot holds the wheel's) and is advanced. See the
+/// module docs for the equations.
 #[allow(clippy::too_many_arguments)]
 pub fn evaluate(
     lookup: &TableLookup,
@@ -237,7 +246,7 @@ pub fn evaluate(
     rail: &RailMotion,
     cond: &ContactConditions,
     stat: &StaticContact,
-    law: &FrictionLaw,
+    (law, rule): (&FrictionLaw, SaturationRule),
     friction: &mut [StickSlipState; 2],
     lateral_prev_n: &mut [f64; 2],
 ) -> WheelForces {
@@ -255,14 +264,10 @@ pub fn evaluate(
     let rigid_height_m = pose.rise_m + sigma * b0 * pose.roll_rad;
     let wheel_height_m = wheel.z_m + sigma * b0 * wheel.roll_rad;
 
-    let mut out = WheelForces::default();
-    out.output.contact_shift_m = *shift_m;
-    let points = [(TREAD, geometry.tread), (FLANGE, geometry.flange)];
-    let mut first = true;
-    for (slot, point) in points {
+    // Stage 1: each point's normal force, creepages and linear creep forces.
+    let mut kin: [Option<PointKinematics>; 2] = [None, None];
+    for (slot, point) in [(TREAD, geometry.tread), (FLANGE, geometry.flange)] {
         let Some(p) = point else {
-            // NOTE: a point that is not there carries nothing and releases its state.
-            friction[slot].update(law, CreepForces::ZERO, 0.0, 0.0);
             lateral_prev_n[slot] = 0.0;
             continue;
         };
@@ -273,7 +278,7 @@ pub fn evaluate(
         let approach_m = stat.approach_m + rigid_height_m - wheel_height_m
             + (rail_up_m - stat.rail_vertical_m)
             - p.gap_m;
-        let r = evaluate_point(
+        kin[slot] = Some(point_kinematics(
             &p,
             &laws[slot],
             approach_m,
@@ -283,43 +288,121 @@ pub fn evaluate(
             cond,
             stat,
             sigma,
-            law,
-            &mut friction[slot],
+            head_offset_m,
             &mut lateral_prev_n[slot],
-        );
-        out.penetration_m = out.penetration_m.max(r.penetration_m);
-        // SOURCE: ∫₀^δ (δ'/G)^{3/2} dδ' = (2/5)·N·δ. Zero for an open point (N = 0).
-        out.hertz_energy_j += 0.4 * r.normal_n * r.penetration_m;
-        accumulate(&mut out, &r, sigma, head_offset_m);
-        if slot == FLANGE {
-            out.output.flange_normal_n = r.normal_n;
+        ));
+    }
+
+    // Stage 2: friction, per point or for the wheel as one contact.
+    let mut tangential: [Option<TangentialForce>; 2] = [None, None];
+    match rule {
+        SaturationRule::Point => {
+            for slot in [TREAD, FLANGE] {
+                tangential[slot] = kin[slot].map(|k| {
+                    friction[slot].update(
+                        law,
+                        k.linear.linear,
+                        k.linear.normal_n,
+                        k.linear.slip_velocity_mps,
+                    )
+                });
+                if kin[slot].is_none() {
+                    // NOTE: a point that is not there carries nothing and releases its state.
+                    friction[slot].update(law, CreepForces::ZERO, 0.0, 0.0);
+                }
+            }
         }
-        if first {
-            out.output.creepage = r.creepage;
-            out.output.adhesion = r.adhesion;
-            out.output.contact_wheel_y_m = p.wheel_y_m;
-            first = false;
+        SaturationRule::Wheel => {
+            let linear = kin.map(|k| k.map(|k| k.linear));
+            let t = equivalent::update_wheel(law, &mut friction[TREAD], &linear);
+            // NOTE: the flange slot's state is unused under this rule; it stays released.
+            friction[FLANGE].update(law, CreepForces::ZERO, 0.0, 0.0);
+            for slot in [TREAD, FLANGE] {
+                tangential[slot] = kin[slot].map(|k| TangentialForce {
+                    forces: k.linear.linear.scaled(t.scale),
+                    ..t
+                });
+            }
         }
     }
+
+    // Stage 3: forces on the wheelset and the rail, and the outputs.
+    let mut out = WheelForces::default();
+    out.output.contact_shift_m = *shift_m;
+    let mut any_slip = false;
+    let (mut tx, mut ty, mut tz) = (0.0, 0.0, 0.0);
+    for slot in [TREAD, FLANGE] {
+        let (Some(k), Some(t)) = (kin[slot], tangential[slot]) else {
+            continue;
+        };
+        // NOTE: the point's own state decides under the `point` rule: a point without load
+        // has been released to Stick by its update.
+        let adhesion = if k.linear.normal_n > 0.0 {
+            t.adhesion
+        } else {
+            Adhesion::Stick
+        };
+        any_slip |= matches!(adhesion, Adhesion::Slip);
+        let f = t.forces;
+        let c = k.creepage;
+        out.output.points[slot] = PointOutput {
+            present: true,
+            normal_n: k.linear.normal_n,
+            fx_n: f.fx_n,
+            fy_n: f.fy_n,
+            mz_n_m: f.mz_n_m,
+            creepage: c,
+            adhesion,
+            slip_velocity_mps: k.linear.slip_velocity_mps,
+            // SOURCE: Tγ = −(Fx ξx + Fy ξy + Mz φ), the energy dissipated per metre rolled
+            // (Pearce & Sherratt 1991); times V, per second.
+            frictional_power_w: -cond.speed_mps
+                * (f.fx_n * c.longitudinal + f.fy_n * c.lateral + f.mz_n_m * c.spin_per_m),
+            contact_angle_rad: k.contact_angle_rad,
+            wheel_y_m: k.wheel_y_m,
+            // NOTE: filled by the caller, which knows the static wheel load.
+            creep_force_factor: 0.0,
+            saturation_value: 0.0,
+        };
+        let [t_z, t_y] = k.linear.tangent_zy;
+        tx += f.fx_n;
+        ty += f.fy_n * t_y;
+        tz += f.fy_n * t_z;
+        out.penetration_m = out.penetration_m.max(k.penetration_m);
+        // SOURCE: ∫₀^δ (δ'/G)^{3/2} dδ' = (2/5)·N·δ. Zero for an open point (N = 0).
+        out.hertz_energy_j += 0.4 * k.linear.normal_n * k.penetration_m;
+        accumulate(&mut out, &k, f, sigma);
+    }
+    out.output.fx_n = tx;
+    out.output.fy_n = ty;
+    // NOTE: √(x² + y² + z²), not a scaled norm: contact forces are far from overflow.
+    out.output.tangential_n = libm::sqrt(tx * tx + ty * ty + tz * tz);
+    out.output.adhesion = match rule {
+        SaturationRule::Point if any_slip => Adhesion::Slip,
+        SaturationRule::Point => Adhesion::Stick,
+        SaturationRule::Wheel => friction[TREAD].adhesion,
+    };
     out
 }
 
-/// One point's result, in its own contact frame.
+/// One point's kinematics and linear forces, before friction.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct PointResult {
-    normal_n: f64,
-    forces: CreepForces,
+struct PointKinematics {
+    /// What the friction rules need: linear forces, normal force, slip velocity, tangent.
+    linear: PointLinear,
     creepage: Creepage,
-    adhesion: crate::contact::stick_slip::Adhesion,
     penetration_m: f64,
     /// sin γ and cos γ of the contact angle.
     sin_cos_angle: [f64; 2],
+    contact_angle_rad: f64,
     rolling_radius_m: f64,
     lateral_arm_m: f64,
+    head_offset_m: f64,
+    wheel_y_m: f64,
 }
 
 #[allow(clippy::too_many_arguments)]
-fn evaluate_point(
+fn point_kinematics(
     p: &ContactPoint,
     law_p: &PointLaw,
     approach_m: f64,
@@ -329,10 +412,9 @@ fn evaluate_point(
     cond: &ContactConditions,
     stat: &StaticContact,
     sigma: f64,
-    law: &FrictionLaw,
-    friction: &mut StickSlipState,
+    head_offset_m: f64,
     lateral_prev_n: &mut f64,
-) -> PointResult {
+) -> PointKinematics {
     let gamma = p.contact_angle_rad;
     let (sin_g, cos_g) = libm::sincos(gamma);
     let penetration_m = approach_m * cos_g;
@@ -353,13 +435,12 @@ fn evaluate_point(
     let lateral_slip_mps =
         (wheel.vy_mps + r_p * wheel.roll_rad_s - rail.head_lateral_mps - v * wheel.yaw_rad) * cos_g
             + sigma * sin_g * (wheel.vz_mps + sigma * b_p * wheel.roll_rad_s - rail_up_mps);
-    let creepage = Creepage {
+    let mut creepage = Creepage {
         longitudinal: (v + wheel.vx_mps - sigma * b_p * yaw_rate - omega * r_p) * inv_v,
         lateral: lateral_slip_mps * inv_v,
         spin_per_m: ((yaw_rate - rail.yaw_rad_s) * cos_g - sigma * omega * sin_g) * inv_v,
     };
-    let mut creepage = creepage;
-    let (forces, adhesion) = if normal_n > 0.0 {
+    let (linear, slip_velocity_mps) = if normal_n > 0.0 {
         let (a_m, b_m) = (law_p.a_m_per_n13 * n13, law_p.b_m_per_n13 * n13);
         creepage.lateral = implicit_lateral_creepage(
             law_p,
@@ -376,23 +457,26 @@ fn evaluate_point(
         let (cx, cy) = (creepage.longitudinal, creepage.lateral);
         // NOTE: √(x² + y²), not `hypot`: the values are far from overflow and underflow, and
         // libm's scaled `hypot` costs several times as much on the step path.
-        let slip_velocity_mps = v * libm::sqrt(cx * cx + cy * cy);
-        let t = friction.update(law, linear, normal_n, slip_velocity_mps);
-        (t.forces, t.adhesion)
+        (linear, v * libm::sqrt(cx * cx + cy * cy))
     } else {
-        let t = friction.update(law, CreepForces::ZERO, 0.0, 0.0);
         *lateral_prev_n = 0.0;
-        (t.forces, t.adhesion)
+        (CreepForces::ZERO, 0.0)
     };
-    PointResult {
-        normal_n,
-        forces,
+    PointKinematics {
+        linear: PointLinear {
+            linear,
+            normal_n,
+            slip_velocity_mps,
+            tangent_zy: [sigma * sin_g, cos_g],
+        },
         creepage,
-        adhesion,
         penetration_m,
         sin_cos_angle: [sin_g, cos_g],
+        contact_angle_rad: gamma,
         rolling_radius_m: r_p,
         lateral_arm_m: b_p,
+        head_offset_m,
+        wheel_y_m: p.wheel_y_m,
     }
 }
 
@@ -436,14 +520,16 @@ fn implicit_lateral_creepage(
     -(force_n + spin_part) / c_y
 }
 
-/// Adds one point's forces to the wheel's totals, and the reaction to the rail load.
-fn accumulate(out: &mut WheelForces, r: &PointResult, sigma: f64, head_offset_m: f64) {
-    let [sin_g, cos_g] = r.sin_cos_angle;
-    let fx = r.forces.fx_n;
-    let fy = r.forces.fy_n * cos_g - r.normal_n * sigma * sin_g;
-    let fz = r.forces.fy_n * sigma * sin_g + r.normal_n * cos_g;
-    let mz = r.forces.mz_n_m;
-    let (b, rr) = (sigma * r.lateral_arm_m, r.rolling_radius_m);
+/// Adds one point's forces `forces` (its own contact frame) to the wheel's totals, and
+/// the reaction to the rail load.
+fn accumulate(out: &mut WheelForces, k: &PointKinematics, forces: CreepForces, sigma: f64) {
+    let [sin_g, cos_g] = k.sin_cos_angle;
+    let normal_n = k.linear.normal_n;
+    let fx = forces.fx_n;
+    let fy = forces.fy_n * cos_g - normal_n * sigma * sin_g;
+    let fz = forces.fy_n * sigma * sin_g + normal_n * cos_g;
+    let mz = forces.mz_n_m;
+    let (b, rr) = (sigma * k.lateral_arm_m, k.rolling_radius_m);
     out.force_n[0] += fx;
     out.force_n[1] += fy;
     out.force_n[2] += fz;
@@ -454,11 +540,8 @@ fn accumulate(out: &mut WheelForces, r: &PointResult, sigma: f64, head_offset_m:
     // Track frame: lateral +right, vertical +down; torsion about x keeps its sign.
     out.rail_load.lateral_n += fy;
     out.rail_load.vertical_n += fz;
-    out.rail_load.torsion_n_m += -head_offset_m * fz;
+    out.rail_load.torsion_n_m += -k.head_offset_m * fz;
     out.output.lateral_n += fy;
     out.output.vertical_n += fz;
-    out.output.normal_n += r.normal_n;
-    out.output.fx_n += fx;
-    out.output.fy_n += r.forces.fy_n;
-    out.output.mz_n_m += mz;
+    out.output.normal_n += normal_n;
 }

@@ -22,8 +22,10 @@
 //! own resolution: 1 % of the wheel load in creep force factor units for the amplitudes and
 //! margins is half the spectrum's dominance threshold (`analysis::DOMINANCE_THRESHOLD`);
 //! 0.5 m of slip distance is 0.25 % of the 200 m curve; 1 kN of flange force is 1 % of a
-//! typical flange load. A dominant frequency present in one and absent in the other never
-//! agrees.
+//! typical flange load; 0.01 of arc slip fraction is under 1 m of the 90 m arc body, and
+//! 0.005 cycles per sleeper bay is under one cycle in it. A dominant frequency present in
+//! one and absent in the other never agrees, and neither does a wheel verdict
+//! (`stick`, `stick_slip`, `sliding`) that differs.
 
 pub mod figure;
 pub mod track_measures;
@@ -32,6 +34,7 @@ use serde::Serialize;
 
 use crate::HostError;
 use crate::parallel;
+use crate::run::adhesion_count::Verdict;
 use crate::run::{RunOptions, Summary, simulate};
 use crate::scenario::Scenario;
 
@@ -99,11 +102,17 @@ pub enum Quantity {
     CreepForceOscillation,
     /// Peak creep force factor on the curve.
     MaxCreepForceFactor,
+    /// Fraction of the arc body run slipping.
+    ArcSlipFraction,
+    /// Completed stick–slip cycles per sleeper bay in the arc body.
+    CyclesPerBay,
+    /// The wheel's verdict, as 0 stick, 1 stick–slip, 2 sliding (agrees only when equal).
+    Verdict,
 }
 
 impl Quantity {
     /// Every quantity, in table order.
-    pub const ALL: [Self; 10] = [
+    pub const ALL: [Self; 13] = [
         Self::DominantHz,
         Self::Harmonic1,
         Self::Harmonic2,
@@ -114,6 +123,9 @@ impl Quantity {
         Self::MaxFlangeNormalN,
         Self::CreepForceOscillation,
         Self::MaxCreepForceFactor,
+        Self::ArcSlipFraction,
+        Self::CyclesPerBay,
+        Self::Verdict,
     ];
 
     /// The column name.
@@ -129,6 +141,9 @@ impl Quantity {
             Self::MaxFlangeNormalN => "max_flange_normal_n",
             Self::CreepForceOscillation => "creep_force_oscillation",
             Self::MaxCreepForceFactor => "max_creep_force_factor",
+            Self::ArcSlipFraction => "arc_slip_fraction",
+            Self::CyclesPerBay => "cycles_per_bay",
+            Self::Verdict => "verdict",
         }
     }
 
@@ -143,6 +158,9 @@ impl Quantity {
             Self::MaxFlangeNormalN => (0.02, 1000.0),
             Self::CreepForceOscillation => (0.02, 0.0025),
             Self::MaxCreepForceFactor => (0.02, 0.0025),
+            Self::ArcSlipFraction => (0.02, 0.01),
+            Self::CyclesPerBay => (0.02, 0.005),
+            Self::Verdict => (0.0, 0.0),
         };
         Tolerance { rel, abs }
     }
@@ -160,6 +178,13 @@ impl Quantity {
             Self::MaxFlangeNormalN => w.max_flange_normal_n,
             Self::CreepForceOscillation => w.creep_force_oscillation,
             Self::MaxCreepForceFactor => w.max_creep_force_factor,
+            Self::ArcSlipFraction => w.arc_slip_fraction,
+            Self::CyclesPerBay => w.cycles_per_bay,
+            Self::Verdict => match w.verdict {
+                Verdict::Stick => 0.0,
+                Verdict::StickSlip => 1.0,
+                Verdict::Sliding => 2.0,
+            },
         })
     }
 }
@@ -475,11 +500,17 @@ mod tests {
         WheelSummary {
             wheelset: ws,
             side: "high".into(),
-            stick_slip: slip > 0.0,
+            verdict: Verdict::Stick,
+            stick_slip: false,
             slip_events: 1,
             slip_distance_m: slip,
             onsets_per_m: 0.1,
+            arc_slip_fraction: 0.0,
+            arc_cycles: 0,
+            cycles_per_bay: 0.0,
+            transient_onsets: 1,
             sleeper_harmonics: [0.05, 0.01, 0.0],
+            harmonic_2_to_1: Some(0.2),
             dominant_hz: f,
             wavelength_m: None,
             max_creep_force_factor: 0.3,
@@ -488,6 +519,7 @@ mod tests {
             max_flange_normal_n: 90e3,
             first_slip_m: None,
             last_slip_m: None,
+            points: Vec::new(),
         }
     }
 

@@ -4,6 +4,7 @@
 //! Data flow: [`Scenario`] → [`Plant`] → per-step [`WheelStats`] and [`Record`] →
 //! [`Summary`]. `railslip run`, `sweep` and `report` all go through [`simulate`].
 
+pub mod adhesion_count;
 pub mod record;
 pub mod stations;
 pub mod summary;
@@ -250,7 +251,7 @@ pub fn simulate(
                 w,
                 station - stations.curve_start_m,
                 ds,
-                stations.on_curve(station),
+                stations.place(station),
             );
             if stations.on_arc(station) {
                 s.sample_arc(w.creep_force_factor, block);
@@ -278,7 +279,7 @@ pub fn simulate(
                 rail_of(&p, i),
                 analysis_hz,
                 out.speed_mps,
-                out.speed_mps / p.track.sleeper_spacing_m,
+                p.track.sleeper_spacing_m,
             );
             wheels.push(row);
         }

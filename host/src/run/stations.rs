@@ -4,6 +4,8 @@
 use railslip_core::alignment::CurveDirection;
 use railslip_core::sim::SimParams;
 
+use super::adhesion_count::{JUNCTION_MARGIN_M, Place};
+
 /// The stretches of the alignment, stations in m.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CurveStations {
@@ -39,6 +41,19 @@ impl CurveStations {
     /// Whether station `s_m` is on the curve (transitions or arc).
     pub fn on_curve(&self, s_m: f64) -> bool {
         (self.curve_start_m..=self.curve_end_m).contains(&s_m)
+    }
+
+    /// Where station `s_m` is for the adhesion accounting: off the curve, in a junction
+    /// (a transition, or within [`JUNCTION_MARGIN_M`] of an arc end) or in the arc body.
+    pub fn place(&self, s_m: f64) -> Place {
+        let body = (self.arc_start_m + JUNCTION_MARGIN_M)..=(self.arc_end_m - JUNCTION_MARGIN_M);
+        if body.contains(&s_m) {
+            Place::ArcBody
+        } else if self.on_curve(s_m) {
+            Place::Junction
+        } else {
+            Place::Off
+        }
     }
 
     /// Whether station `s_m` is on the arc.

@@ -3,6 +3,7 @@
 //! reached through `[model]` overrides (`model.rs`).
 
 use railslip_core::alignment::{CurveDirection, CurveParams};
+use railslip_core::contact::equivalent::SaturationRule;
 use railslip_core::contact::stick_slip::FrictionLaw;
 use railslip_core::params::WagonParams;
 use railslip_core::sim::{STEP_RANGE_S, SimParams};
@@ -42,6 +43,8 @@ pub struct Spec {
     pub mu_s: f64,
     /// Kinetic friction coefficient μk.
     pub mu_k: f64,
+    /// What a two-point wheel's friction limit applies to.
+    pub saturation: SaturationRule,
     /// Wheel profile: `new`, `worn` or a profile file.
     pub wheel_profile: String,
     /// Rail profile: `default` or a profile file.
@@ -79,6 +82,7 @@ impl Spec {
             direction: c.direction,
             mu_s: 0.3,
             mu_k: 0.22,
+            saturation: SaturationRule::Wheel,
             wheel_profile: "new".into(),
             rail_profile: "default".into(),
             step_s: SCENARIO_STEP_S,
@@ -110,6 +114,7 @@ impl Spec {
             mu_static: self.mu_s,
             mu_kinetic: self.mu_k,
         };
+        p.saturation = self.saturation;
         p.speed_mps = self.speed_kmh / 3.6;
         p.step_s = self.step_s;
         p
@@ -154,7 +159,7 @@ const fn num(name: &'static str, min: f64, min_open: bool, max: f64, doc: &'stat
 }
 
 /// Every scenario key, in the order `to_toml` writes them.
-pub const KEYS: [Key; 15] = [
+pub const KEYS: [Key; 16] = [
     num(
         "speed_kmh",
         3.6e-5,
@@ -211,6 +216,12 @@ pub const KEYS: [Key; 15] = [
         2.0,
         "kinetic friction coefficient, in (0, mu_s]",
     ),
+    Key {
+        name: "saturation",
+        kind: Kind::Text(&["wheel", "point"]),
+        doc: "what a two-point wheel saturates: wheel (its resultant against mu_s times its \
+              total normal force, the paper's) or point (each contact point on its own)",
+    },
     Key {
         name: "wheel_profile",
         kind: Kind::Text(&[]),
@@ -322,6 +333,13 @@ impl Spec {
             }
             "mu_s" => self.mu_s = n(value),
             "mu_k" => self.mu_k = n(value),
+            "saturation" => {
+                self.saturation = if t(value) == "point" {
+                    SaturationRule::Point
+                } else {
+                    SaturationRule::Wheel
+                }
+            }
             "wheel_profile" => self.wheel_profile = t(value),
             "rail_profile" => self.rail_profile = t(value),
             "step_s" => self.step_s = n(value),
@@ -355,6 +373,10 @@ impl Spec {
             }),
             "mu_s" => f(self.mu_s),
             "mu_k" => f(self.mu_k),
+            "saturation" => s(match self.saturation {
+                SaturationRule::Point => "point",
+                SaturationRule::Wheel => "wheel",
+            }),
             "wheel_profile" => s(&self.wheel_profile),
             "rail_profile" => s(&self.rail_profile),
             "step_s" => f(self.step_s),
