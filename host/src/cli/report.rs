@@ -43,9 +43,9 @@ impl Report for ReportSummary {
         );
         for f in &self.findings {
             s.push_str(&format!(
-                "  {:>2} {:3} {}: {}\n",
+                "  {:>2} {:14} {}: {}\n",
                 f.id,
-                if f.reproduced { "yes" } else { "no" },
+                f.outcome.name(),
                 f.scenarios,
                 f.railslip
             ));

@@ -55,7 +55,7 @@ impl Report for Summary {
         let mut out = format!(
             "{}: {:.2} s simulated in {:.2} s ({:.1}x real time), {} steps, state hash {}\n\
              speed {:.2} m/s, sleeper passing {:.2} Hz\n\n\
-             wheelset side  stick-slip events slip_m  dominant_Hz wavelength_m max_cff min_margin flange_kN\n",
+             wheelset side  verdict     cycles slip_frac dominant_Hz wavelength_m max_cff min_margin flange_kN\n",
             self.scenario,
             self.sim_s,
             self.wall_s,
@@ -69,12 +69,12 @@ impl Report for Summary {
             |x: Option<f64>, p: usize| x.map_or_else(|| "-".to_string(), |v| format!("{v:.p$}"));
         for w in &self.wheels {
             out.push_str(&format!(
-                "{:8} {:5} {:10} {:6} {:7.2} {:>11} {:>12} {:7.3} {:10.3} {:9.1}\n",
+                "{:8} {:5} {:11} {:6} {:9.2} {:>11} {:>12} {:7.3} {:10.3} {:9.1}\n",
                 w.wheelset,
                 w.side,
-                if w.stick_slip { "yes" } else { "no" },
-                w.slip_events,
-                w.slip_distance_m,
+                w.verdict.name(),
+                w.arc_cycles,
+                w.arc_slip_fraction,
                 opt(w.dominant_hz, 2),
                 opt(w.wavelength_m, 3),
                 w.max_creep_force_factor,
@@ -82,6 +82,10 @@ impl Report for Summary {
                 w.max_flange_normal_n * 1e-3,
             ));
         }
+        out.push_str(
+            "\nverdict and cycles over the arc body (the arc without 5 m at each end; \
+             docs/contact-accounting.md)\n",
+        );
         out
     }
 }

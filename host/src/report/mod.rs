@@ -1,6 +1,6 @@
 //! `railslip report --out FILE.md`: every built-in paper scenario run, and the paper's
-//! findings set against railslip's, marked reproduced or not, with the frequencies and
-//! wavelengths and the calibrated parameters.
+//! findings set against railslip's, marked reproduced, partial or not with their criteria
+//! and mechanisms, the frequencies and wavelengths, and the calibrated parameters.
 
 pub mod findings;
 pub mod runs;
@@ -9,7 +9,7 @@ use std::fmt::Write as _;
 
 use railslip_core::params::{CALIBRATED_CENTRE_BOWL_MU, CALIBRATED_WEDGE_MU};
 
-pub use self::findings::{Finding, Results, evaluate};
+pub use self::findings::{Finding, Outcome, Results, evaluate};
 use crate::run::Summary;
 
 /// The calibrated parameters and why (the values live in core's `WagonParams`).
@@ -45,30 +45,51 @@ pub fn calibrated() -> Vec<(String, String)> {
 /// The report as Markdown.
 pub fn markdown(summaries: &[Summary], findings: &[Finding]) -> String {
     let mut md = String::new();
-    let reproduced = findings.iter().filter(|f| f.reproduced).count();
+    let count = |o: Outcome| findings.iter().filter(|f| f.outcome == o).count();
     let _ = writeln!(md, "# railslip against the paper\n");
     let _ = writeln!(
         md,
-        "railslip {} ran {} scenarios. It reproduces {reproduced} of the paper's {} findings \
-         checked here. A finding counts as reproduced only if the check below passes. \
-         Nothing was tuned beyond the calibrated parameters listed at the end.\n",
+        "railslip {} ran {} scenarios. Of the paper's {} findings checked here it reproduces \
+         {}, {} in part and {} not. Each finding's criterion is stated beside it and was fixed \
+         before the run; a wheel stick-slips only with repeated stick → slip → stick cycles \
+         over the arc (docs/contact-accounting.md). Nothing was tuned beyond the calibrated \
+         parameters listed at the end.\n",
         env!("CARGO_PKG_VERSION"),
         summaries.len(),
-        findings.len()
+        findings.len(),
+        count(Outcome::Reproduced),
+        count(Outcome::Partial),
+        count(Outcome::Not),
     );
     let _ = writeln!(md, "## Findings\n");
-    let _ = writeln!(md, "| # | scenario | paper | railslip | reproduced |");
-    let _ = writeln!(md, "|---|---|---|---|---|");
+    let _ = writeln!(
+        md,
+        "| # | scenario | paper | criterion | railslip | outcome |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|");
     for f in findings {
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} |",
             f.id,
             f.scenarios,
             f.paper,
+            f.criterion,
             f.railslip,
-            if f.reproduced { "yes" } else { "**no**" }
+            match f.outcome {
+                Outcome::Reproduced => "reproduced".to_string(),
+                o => format!("**{}**", o.name()),
+            }
         );
+    }
+    let _ = writeln!(md, "\n## Mechanisms\n");
+    let _ = writeln!(
+        md,
+        "The verdict of each wheel concerned, per contact point: its slip fraction f over \
+         the arc body, its completed cycles and its mean normal force.\n"
+    );
+    for f in findings {
+        let _ = writeln!(md, "- **{}.** {}", f.id, f.mechanism);
     }
     let _ = writeln!(md, "\n## Frequencies and wavelengths (leading wheelset)\n");
     let _ = writeln!(

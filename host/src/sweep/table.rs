@@ -10,8 +10,10 @@ use crate::atomic_write::write_atomically;
 use crate::run::Summary;
 
 /// Per-wheel columns, after the wheel's `ws{n}_{high|low}_` prefix.
-const WHEEL_FIELDS: [&str; 8] = [
-    "stick_slip",
+const WHEEL_FIELDS: [&str; 10] = [
+    "verdict",
+    "arc_cycles",
+    "arc_slip_fraction",
     "slip_events",
     "slip_distance_m",
     "dominant_hz",
@@ -45,7 +47,9 @@ pub fn row(id: usize, values: &[(String, String)], summary: &Summary) -> String 
     r.push(summary.state_hash.clone());
     let opt = |x: Option<f64>| x.map_or_else(String::new, |v| v.to_string());
     for w in &summary.wheels {
-        r.push(w.stick_slip.to_string());
+        r.push(w.verdict.name().to_string());
+        r.push(w.arc_cycles.to_string());
+        r.push(w.arc_slip_fraction.to_string());
         r.push(w.slip_events.to_string());
         r.push(w.slip_distance_m.to_string());
         r.push(opt(w.dominant_hz));
