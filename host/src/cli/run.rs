@@ -13,6 +13,7 @@ use super::output::{Report, emit};
 use crate::HostError;
 use crate::plant::Plant;
 use crate::plots::{self, RunSeries};
+use crate::run::record::{CREEP_FORCE_FACTOR, POINT_CREEP_FORCE_FACTOR, SATURATION_VALUE};
 use crate::run::stations::{CurveStations, wheelset_offsets_m};
 use crate::run::wheel_stats::DOMINANT_BAND_HZ;
 use crate::run::{RunOptions, RunPlan, RunResult, Summary, simulate};
@@ -207,8 +208,13 @@ pub fn write_outputs(
             distance_m: &r.distance_m,
             sample_hz: r.sample_hz,
             speed_mps: result.summary.speed_m_s,
-            creep_force_factor: core::array::from_fn(|i| r.wheels[i][3].as_slice()),
-            saturation_value: core::array::from_fn(|i| r.wheels[i][4].as_slice()),
+            creep_force_factor: core::array::from_fn(|i| {
+                r.wheels[i][CREEP_FORCE_FACTOR].as_slice()
+            }),
+            saturation_value: core::array::from_fn(|i| r.wheels[i][SATURATION_VALUE].as_slice()),
+            point_creep_force_factor: core::array::from_fn(|i| {
+                POINT_CREEP_FORCE_FACTOR.map(|c| r.wheels[i][c].as_slice())
+            }),
             direction: p.curve.direction,
             curve_body_m: core::array::from_fn(|w| {
                 (

@@ -9,8 +9,8 @@
 
 use super::envelope::min_max_envelope;
 use super::figure::{
-    Band, CREEP_COLOUR, CURVE_BODY_COLOUR, Figure, Line, Panel, SATURATION_COLOUR, ZOOM_COLOUR,
-    y_range_fitted, y_range_from_zero,
+    Band, CREEP_COLOUR, CURVE_BODY_COLOUR, FLANGE_COLOUR, Figure, Line, Panel, SATURATION_COLOUR,
+    TREAD_COLOUR, ZOOM_COLOUR, y_range_fitted, y_range_from_zero,
 };
 use super::series::{Rail, RunSeries};
 
@@ -132,7 +132,7 @@ fn wheel_lines(
 ) -> Vec<Line> {
     let wheel = series.wheel_index(wheelset, rail);
     let x = &series.distance_m[range.clone()];
-    vec![
+    let mut lines = vec![
         Line {
             label: "creep force factor".into(),
             colour: CREEP_COLOUR,
@@ -141,9 +141,26 @@ fn wheel_lines(
         Line {
             label: "saturation value μs·N / static load".into(),
             colour: SATURATION_COLOUR,
-            points: min_max_envelope(x, &series.saturation_value[wheel][range], buckets),
+            points: min_max_envelope(x, &series.saturation_value[wheel][range.clone()], buckets),
         },
-    ]
+    ];
+    // A wheel with a loaded flange point in view: each point's own force as well, so a
+    // reader sees which plane carries the resultant.
+    let [tread, flange] = series.point_creep_force_factor[wheel];
+    let two_point = !flange.is_empty() && flange[range.clone()].iter().any(|&f| f > 0.0);
+    if two_point {
+        for (column, label, colour) in [
+            (tread, "tread point |F| / static load", TREAD_COLOUR),
+            (flange, "flange point |F| / static load", FLANGE_COLOUR),
+        ] {
+            lines.push(Line {
+                label: label.into(),
+                colour,
+                points: min_max_envelope(x, &column[range.clone()], buckets),
+            });
+        }
+    }
+    lines
 }
 
 /// The wheelset's curve body as a band, clipped to the samples; none if it lies outside.

@@ -7,6 +7,10 @@ use plotters::style::RGBColor;
 
 /// Creep force factor lines.
 pub const CREEP_COLOUR: RGBColor = RGBColor(0x1f, 0x5f, 0xbf);
+/// A two-point wheel's tread point's own creep force factor.
+pub const TREAD_COLOUR: RGBColor = RGBColor(0x17, 0xbe, 0xcf);
+/// A two-point wheel's flange point's own creep force factor.
+pub const FLANGE_COLOUR: RGBColor = RGBColor(0x94, 0x67, 0xbd);
 /// Saturation value lines.
 pub const SATURATION_COLOUR: RGBColor = RGBColor(0xd6, 0x27, 0x28);
 /// Spectrum lines.

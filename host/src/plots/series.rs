@@ -56,6 +56,9 @@ pub struct RunSeries<'a> {
     pub creep_force_factor: [&'a [f64]; WHEELS],
     /// Saturation value μs·N / static wheel load of each wheel, dimensionless.
     pub saturation_value: [&'a [f64]; WHEELS],
+    /// Each wheel's tread and flange points' own creep force factors |F_p| / static wheel
+    /// load, dimensionless; an empty slice leaves a point out of the figures.
+    pub point_creep_force_factor: [[&'a [f64]; 2]; WHEELS],
     /// The curve's hand, which decides the high rail: right for a left-hand curve.
     pub direction: CurveDirection,
     /// For each wheelset (0 leads), the range of `distance_m` (m, car-body distance) over
@@ -127,6 +130,12 @@ impl RunSeries<'_> {
                 self.saturation_value[w],
                 n,
             )?;
+            for (k, name) in ["tread", "flange"].iter().enumerate() {
+                let column = self.point_creep_force_factor[w][k];
+                if !column.is_empty() {
+                    check_column(&format!("{name}_creep_force_factor[{w}]"), column, n)?;
+                }
+            }
         }
         for (w, &(from_m, to_m)) in self.curve_body_m.iter().enumerate() {
             self.check_curve_body(w, from_m, to_m)?;

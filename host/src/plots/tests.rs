@@ -22,8 +22,15 @@ struct Synthetic {
     distance_m: Vec<f64>,
     creep: Vec<Vec<f64>>,
     saturation: Vec<Vec<f64>>,
+    /// Per wheel, the tread and flange points' own creep force factors: wheel 1 (the
+    /// leading high wheel) in two-point contact, shared 0.4 : 0.7 of its creep force
+    /// factor; every other wheel on its tread alone, with a flange column of zeros.
+    points: Vec<[Vec<f64>; 2]>,
     curve_body_m: [(f64, f64); WHEELSETS],
 }
+
+/// The tread and flange shares of the two-point wheel's creep force factor.
+const POINT_SHARES: [f64; 2] = [0.4, 0.7];
 
 /// Mean creep force factor of wheel `w` (0‥7): distinct per wheel.
 fn level(w: usize) -> f64 {
@@ -48,7 +55,7 @@ impl Synthetic {
         let distance_m: Vec<f64> = time_s.iter().map(|t| 5.0 + SPEED_MPS * t).collect();
         // Wheelset w runs on the arc 1.7 m later than the one before it (car-body distance).
         let curve_body_m = std::array::from_fn(|w| (20.0 + 1.7 * w as f64, 50.0 + 1.7 * w as f64));
-        let creep = (0..8)
+        let creep: Vec<Vec<f64>> = (0..8)
             .map(|w| {
                 let (from, to) = curve_body_m[w / 2];
                 time_s
@@ -69,10 +76,19 @@ impl Synthetic {
                     .collect()
             })
             .collect();
+        let points = creep
+            .iter()
+            .enumerate()
+            .map(|(w, c)| {
+                let shares = if w == 1 { POINT_SHARES } else { [1.0, 0.0] };
+                shares.map(|k| c.iter().map(|x| k * x).collect())
+            })
+            .collect();
         Self {
             distance_m,
             creep,
             saturation,
+            points,
             curve_body_m,
         }
     }
@@ -85,6 +101,9 @@ impl Synthetic {
             speed_mps: SPEED_MPS,
             creep_force_factor: std::array::from_fn(|w| self.creep[w].as_slice()),
             saturation_value: std::array::from_fn(|w| self.saturation[w].as_slice()),
+            point_creep_force_factor: std::array::from_fn(|w| {
+                [self.points[w][0].as_slice(), self.points[w][1].as_slice()]
+            }),
             direction: CurveDirection::Left,
             curve_body_m: self.curve_body_m,
             sleeper_passing_hz: SLEEPER_HZ,
@@ -169,6 +188,24 @@ fn distance_panels_show_the_right_wheels() {
     );
     let (y0, y1) = f.panels[0].y_range;
     assert!(y0 == 0.0 && y1 > 0.3 + 0.07 + 0.06, "{y1}");
+}
+
+/// A two-point wheel's panel shows each point's force beside the wheel's, at the shares
+/// the data carry; a one-point wheel's shows the wheel's alone.
+#[test]
+fn a_two_point_wheel_shows_each_point() {
+    let data = Synthetic::new();
+    let f = distance_figure(&data.series());
+    let (high, low) = (&f.panels[0], &f.panels[1]);
+    assert_eq!((high.lines.len(), low.lines.len()), (4, 2));
+    let wheel_max = max_y(&high.lines[0]);
+    for (line, share) in high.lines[2..].iter().zip(POINT_SHARES) {
+        assert!(
+            (max_y(line) - share * wheel_max).abs() < 1e-12,
+            "{}",
+            line.label
+        );
+    }
 }
 
 #[test]

@@ -32,8 +32,9 @@ pub const ANALYSIS_HZ: f64 = 2000.0;
 /// (its total is bounded by [`limits::MEMORY_MIB`] before the run).
 const RESERVED_SAMPLES: u64 = 1 << 20;
 
-/// Bytes one record sample keeps: distance, time and six quantities per wheel, as f64.
-pub const RECORD_SAMPLE_BYTES: u64 = 8 * (2 + 6 * WHEELS as u64);
+/// Bytes one record sample keeps: distance, time and the [`record::COLUMNS`] quantities per
+/// wheel, as f64.
+pub const RECORD_SAMPLE_BYTES: u64 = 8 * (2 + record::COLUMNS as u64 * WHEELS as u64);
 
 /// Bytes one arc-series sample keeps, all wheels, with the spectrum's complex work buffer.
 const ARC_SAMPLE_BYTES: u64 = WHEELS as u64 * (8 + 16);

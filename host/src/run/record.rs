@@ -4,17 +4,79 @@
 use std::io::Write;
 
 use railslip_core::contact::stick_slip::Adhesion;
-use railslip_core::sim::{StepOutput, WHEELS};
+use railslip_core::sim::{PointOutput, StepOutput, WHEELS, WheelOutput};
 
-/// The quantities kept per wheel, with their CSV column suffixes.
-pub const WHEEL_COLUMNS: [&str; 6] = [
+/// The quantities kept per wheel, with their CSV column suffixes: the wheel's (track
+/// frame, `docs/contact-accounting.md`), then the tread point's (`tread_`) and the flange
+/// point's (`flange_`), each in its own contact plane.
+pub const WHEEL_COLUMNS: [&str; COLUMNS] = [
     "normal_n",
     "fx_n",
     "fy_n",
     "creep_force_factor",
     "saturation_value",
     "slip",
+    "tread_normal_n",
+    "tread_fx_n",
+    "tread_fy_n",
+    "tread_creep_force_factor",
+    "tread_saturation_value",
+    "tread_slip",
+    "tread_slip_velocity_mps",
+    "tread_frictional_power_w",
+    "flange_normal_n",
+    "flange_fx_n",
+    "flange_fy_n",
+    "flange_creep_force_factor",
+    "flange_saturation_value",
+    "flange_slip",
+    "flange_slip_velocity_mps",
+    "flange_frictional_power_w",
 ];
+
+/// Columns per wheel.
+pub const COLUMNS: usize = 6 + 2 * POINT_COLUMNS;
+
+/// Columns per contact point.
+const POINT_COLUMNS: usize = 8;
+
+/// Index of the wheel's creep force factor in [`WHEEL_COLUMNS`].
+pub const CREEP_FORCE_FACTOR: usize = 3;
+/// Index of the wheel's saturation value.
+pub const SATURATION_VALUE: usize = 4;
+/// Index of each point's creep force factor (tread, flange).
+pub const POINT_CREEP_FORCE_FACTOR: [usize; 2] = [9, 9 + POINT_COLUMNS];
+
+fn flag(a: Adhesion) -> f64 {
+    f64::from(u8::from(matches!(a, Adhesion::Slip)))
+}
+
+fn wheel_values(w: &WheelOutput) -> [f64; COLUMNS] {
+    let point = |p: &PointOutput| {
+        [
+            p.normal_n,
+            p.fx_n,
+            p.fy_n,
+            p.creep_force_factor,
+            p.saturation_value,
+            flag(p.adhesion),
+            p.slip_velocity_mps,
+            p.frictional_power_w,
+        ]
+    };
+    let mut v = [0.0; COLUMNS];
+    v[..6].copy_from_slice(&[
+        w.normal_n,
+        w.fx_n,
+        w.fy_n,
+        w.creep_force_factor,
+        w.saturation_value,
+        flag(w.adhesion),
+    ]);
+    v[6..6 + POINT_COLUMNS].copy_from_slice(&point(&w.points[0]));
+    v[6 + POINT_COLUMNS..].copy_from_slice(&point(&w.points[1]));
+    v
+}
 
 /// Decimated samples of a run.
 #[derive(Debug, Clone, Default)]
@@ -26,7 +88,7 @@ pub struct Record {
     /// Time, s.
     pub time_s: Vec<f64>,
     /// Per wheel (order 1L, 1R, …) and per [`WHEEL_COLUMNS`] entry.
-    pub wheels: [[Vec<f64>; 6]; WHEELS],
+    pub wheels: [[Vec<f64>; COLUMNS]; WHEELS],
 }
 
 impl Record {
@@ -51,16 +113,7 @@ impl Record {
         self.distance_m.push(out.distance_m);
         self.time_s.push(out.time_s);
         for (cols, w) in self.wheels.iter_mut().zip(out.wheels.iter()) {
-            let slip = f64::from(u8::from(matches!(w.adhesion, Adhesion::Slip)));
-            let values = [
-                w.normal_n,
-                w.fx_n,
-                w.fy_n,
-                w.creep_force_factor,
-                w.saturation_value,
-                slip,
-            ];
-            for (c, v) in cols.iter_mut().zip(values) {
+            for (c, v) in cols.iter_mut().zip(wheel_values(w)) {
                 c.push(v);
             }
         }
@@ -94,8 +147,8 @@ impl Record {
             line.clear();
             line.push_str(&format!("{},{}", self.distance_m[k], self.time_s[k]));
             for w in &self.wheels {
-                for (j, c) in w.iter().enumerate() {
-                    if j == 5 {
+                for (name, c) in WHEEL_COLUMNS.iter().zip(w) {
+                    if name.ends_with("slip") {
                         line.push_str(&format!(",{}", c[k] as u8));
                     } else {
                         line.push_str(&format!(",{}", c[k]));
