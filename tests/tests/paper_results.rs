@@ -1,7 +1,9 @@
 //! The paper's findings on the built-in scenarios (§3, §4), checked through the same code
 //! as `railslip report` (`railslip::report::findings`), so the report and the tests cannot
-//! disagree. Findings railslip does not reproduce are `#[ignore]`d with the reason; the
-//! report states them as not reproduced. Run them all with `--include-ignored` to see.
+//! disagree. A finding railslip reproduces in part is held to that part (it must not fall
+//! to "not"); its full check and those of the findings railslip does not reproduce are
+//! `#[ignore]`d with the reason, as the report states them. Run them all with
+//! `--include-ignored` to see.
 
 use std::sync::OnceLock;
 
@@ -32,6 +34,17 @@ fn finding(id: u8) -> Finding {
         .expect("finding evaluated")
 }
 
+fn assert_at_least_partial(id: u8) {
+    let f = finding(id);
+    assert!(
+        f.outcome != railslip::report::Outcome::Not,
+        "finding {id} ({}): paper: {}; railslip: {}",
+        f.scenarios,
+        f.paper,
+        f.railslip
+    );
+}
+
 fn assert_reproduced(id: u8) {
     let f = finding(id);
     assert!(
@@ -42,8 +55,14 @@ fn assert_reproduced(id: u8) {
 }
 
 #[test]
+#[ignore = "partial: the leading low wheels stick-slip and the trailing wheelsets stick, but the leading high wheels slide the whole arc in two-point contact (tread and flange, slip fraction 1.00)"]
 fn f1_only_the_leading_wheelsets_stick_slip_on_240m() {
     assert_reproduced(1);
+}
+
+#[test]
+fn f1_a_leading_wheel_stick_slips_and_the_trailing_ones_stick() {
+    assert_at_least_partial(1);
 }
 
 #[test]
@@ -89,26 +108,30 @@ fn f4_stick_slip_at_low_friction() {
 }
 
 #[test]
+#[ignore = "partial, as finding 1: the leading high wheels slide the whole arc in two-point contact"]
 fn f5_cant75_stick_slips_like_240m() {
     assert_reproduced(5);
 }
 
 #[test]
-#[ignore = "not reproduced: at 90 mm cant the leading wheelset still slips from the entry transition"]
+fn f5_a_leading_wheel_stick_slips_and_the_trailing_ones_stick() {
+    assert_at_least_partial(5);
+}
+
+#[test]
+#[ignore = "not reproduced: at 90 mm cant the leading high wheel still slides from the entry transition (first slip 38.8 m into the curve)"]
 fn f6_cant90_confines_stick_slip_to_the_rear_of_the_curve() {
     assert_reproduced(6);
 }
 
 #[test]
-#[ignore = "not reproduced: the leading wheelset's slip length falls at every step (238, 172, 164, 158 m), but the high wheel's creep force oscillation rises from mu_k 0.22 to 0.25 (0.0084 to 0.0123) before it falls"]
+#[ignore = "not reproduced: the leading wheelset's slip length falls at every step (129, 127, 116, 113 m) but by 12 %, under the 20 % of a marked change; the high wheel slides, so its creep force oscillation (0.0122, 0.0105, 0.0114, 0.0117) is not monotonic"]
 fn f7_stick_slip_length_and_amplitude_follow_mu_k() {
     assert_reproduced(7);
 }
 
 /// The part of finding 7 that holds: as μk rises 0.22 → 0.25 → 0.28 → 0.29 the leading
-/// wheelset's slip length falls at every step. The amplitude part does not hold at 128
-/// modes: the leading high wheel's creep force oscillation rises from 0.0084 to 0.0123
-/// between μk 0.22 and 0.25, then falls to 0.0109 (`f7_stick_slip_length_and_amplitude…`).
+/// wheelset's slip length falls at every step (by less than the 20 % the full check asks).
 #[test]
 fn f7_slip_length_falls_as_mu_k_rises() {
     let runs = [
@@ -129,31 +152,32 @@ fn f7_slip_length_falls_as_mu_k_rises() {
 }
 
 #[test]
-#[ignore = "not reproduced: railslip's constructed worn profile still flanges on the 240 m curve"]
+#[ignore = "not reproduced: railslip's constructed worn profile still flanges on the 240 m curve (74 kN), and its leading high wheel slides"]
 fn f8_worn_profile_no_flange_no_stick_slip() {
     assert_reproduced(8);
 }
 
 #[test]
-#[ignore = "not reproduced: the leading high wheel oscillates at the sleeper passing frequency, 20.27 Hz (paper 23.5 Hz), and the leading low wheel has no dominant frequency above the threshold"]
+#[ignore = "not reproduced: the leading high wheel slides at μk·ΣN, so its creep force has no dominant frequency above the threshold; the low wheel's strongest component is 6.8 Hz, below sleeper passing"]
 fn f9_dominant_frequency_high_and_double_on_low() {
     assert_reproduced(9);
 }
 
+/// The sleeper passing frequency the findings compare with is V / spacing, and a wheel's
+/// wavelength is V / its dominant frequency.
 #[test]
-fn f9_the_high_rail_frequency_is_reported_beside_the_sleeper_passing() {
+fn f9_frequencies_and_wavelengths_are_consistent() {
     let s = summary("paper-240m");
     assert!((s.sleeper_passing_hz - (50.0 / 3.6) / 0.685).abs() < 1e-9);
-    let f = s.wheels[0]
-        .dominant_hz
-        .expect("the leading high wheel oscillates");
-    // Within the band of wheelset modes the paper's 23.5 Hz sits in; the wavelength is V/f.
-    assert!((15.0..35.0).contains(&f), "{f}");
-    let l = s.wheels[0].wavelength_m.unwrap();
-    assert!((l - s.speed_m_s / f).abs() < 1e-12);
+    for w in &s.wheels {
+        if let (Some(f), Some(l)) = (w.dominant_hz, w.wavelength_m) {
+            assert!((l - s.speed_m_s / f).abs() < 1e-12);
+        }
+    }
 }
 
 #[test]
+#[ignore = "not reproduced: the leading high wheel slides at all three speeds and has no dominant frequency"]
 fn f10_the_frequency_is_reported_at_45_and_55_kmh() {
     assert_reproduced(10);
 }

@@ -76,7 +76,14 @@ fn a_fixed_step_run_writes_a_consistent_summary_and_time_series() {
         assert_eq!(w["wheelset"], k / 2 + 1);
         assert_eq!(w["side"], if k % 2 == 0 { "high" } else { "low" });
         for key in [
+            "verdict",
             "stick_slip",
+            "arc_slip_fraction",
+            "arc_cycles",
+            "cycles_per_bay",
+            "transient_onsets",
+            "harmonic_2_to_1",
+            "points",
             "slip_events",
             "slip_distance_m",
             "dominant_hz",
@@ -91,8 +98,10 @@ fn a_fixed_step_run_writes_a_consistent_summary_and_time_series() {
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     assert_eq!(header[..2], ["distance_m", "time_s"]);
-    assert_eq!(header.len(), 2 + 8 * 6);
+    let per_wheel = railslip::run::record::COLUMNS;
+    assert_eq!(header.len(), 2 + 8 * per_wheel);
     assert!(header.contains(&"w1r_creep_force_factor"));
+    assert!(header.contains(&"w1r_flange_normal_n"));
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
         .collect();
@@ -104,8 +113,20 @@ fn a_fixed_step_run_writes_a_consistent_summary_and_time_series() {
     let last = rows.len() - 1;
     assert!(((rows[last][0] - rows[0][0]) / (rows[last][1] - rows[0][1]) - v).abs() < 1e-6);
     // Wagon weight is carried: the eight normal forces sum to about m g.
-    let total: f64 = (0..8).map(|w| rows[last][2 + 6 * w]).sum();
+    let total: f64 = (0..8).map(|w| rows[last][2 + per_wheel * w]).sum();
     assert!((total / (105_900.0 * 9.81) - 1.0).abs() < 0.02, "{total}");
+    // Each wheel's normal force is its points' sum.
+    for w in 0..8 {
+        let col = |name: &str| {
+            let i = header
+                .iter()
+                .position(|h| *h == format!("w{}{}_{name}", w / 2 + 1, ['l', 'r'][w % 2]))
+                .unwrap();
+            rows[last][i]
+        };
+        let sum = col("tread_normal_n") + col("flange_normal_n");
+        assert!((col("normal_n") - sum).abs() <= 1e-9 * sum, "wheel {w}");
+    }
     // Two identical runs, identical hash.
     let out2 = dir.join("out2");
     let s2 = railslip_json(&[
