@@ -83,6 +83,7 @@
 use std::fmt;
 
 pub mod build;
+pub mod cache;
 pub mod conicity;
 pub mod construct;
 pub mod placement;

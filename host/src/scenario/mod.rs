@@ -364,10 +364,14 @@ impl Scenario {
             .map_err(|e| self.error_at("wheel_profile", e.to_string()))?;
         let rail = Profile::rail(&self.spec.rail_profile)
             .map_err(|e| self.error_at("rail_profile", e.to_string()))?;
-        let table = contact_table::build(&wheel, &rail, &TableOptions::default())
-            .map_err(|e| self.error_at("wheel_profile", e.to_string()))?
-            .to_core()
-            .map_err(|e| self.error_at("wheel_profile", format!("{e:?}")))?;
+        let options = TableOptions::default();
+        let key = contact_table::cache::key(&wheel, &[&rail], &options);
+        let table = contact_table::cache::cached(&key, || {
+            contact_table::build(&wheel, &rail, &options)
+                .map_err(|e| self.error_at("wheel_profile", e.to_string()))?
+                .to_core()
+                .map_err(|e| self.error_at("wheel_profile", format!("{e:?}")).into())
+        })?;
         let built = plant::build(self.spec.modes, self.params, &table)
             .ok_or_else(|| self.error_at("modes", "not a built size"))?;
         built.map_err(|e| self.config_error(&e).into())
