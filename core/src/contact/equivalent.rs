@@ -81,9 +81,9 @@ pub fn update_wheel(
     let (mut x, mut y, mut z) = (0.0, 0.0, 0.0);
     let (mut normal_n, mut weighted_slip) = (0.0, 0.0);
     for p in points.iter().flatten() {
-        // NOTE: `!(N <= 0)` rather than `N > 0`, so that a NaN normal force enters the sum
-        // and reaches the output, where the step guard detects it.
-        if !(p.normal_n <= 0.0) {
+        // NOTE: a NaN normal force enters the sum too, and so reaches the output, where the
+        // step guard detects it.
+        if p.normal_n > 0.0 || p.normal_n.is_nan() {
             let [tz, ty] = p.tangent_zy;
             x += p.linear.fx_n;
             y += p.linear.fy_n * ty;

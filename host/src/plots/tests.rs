@@ -234,6 +234,9 @@ fn zoom_is_4_m_in_the_middle_of_the_leading_curve_body() {
     for w in [0, 1] {
         lifted.creep[w].iter_mut().for_each(|c| *c += 0.2);
     }
+    // The two-point wheel's points carry nothing here, so only the wheels' lines set the
+    // range.
+    lifted.points[1] = [Vec::new(), Vec::new()];
     let (y0, y1) = zoom_figure(&lifted.series()).panels[1].y_range;
     assert!(y0 > 0.2 && y0 < 0.22 && y1 > 0.31, "{y0} {y1}");
     // A curve body shorter than the zoom is shown whole.
