@@ -58,6 +58,7 @@ fn main() {
         bitrate: 500_000.0,
         fd_data_bitrate: None,
         force_bus_load: false,
+        points: false,
         record: None,
     };
     let r = hil::run(&config, plant, Sink { frames: 0 }, &AtomicBool::new(false)).expect("hil");

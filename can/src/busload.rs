@@ -21,11 +21,12 @@
 //!
 //! # What is counted
 //!
-//! Per publish period (1/P): the eight `CONTACT_Wn` frames, `STATUS` at its rate, and in
-//! lockstep also the rig's `SYNC` and the `STATUS` that answers it. Commands are sporadic
+//! Per publish period (1/P): the eight `CONTACT_Wn` frames, with per-point frames on also
+//! the sixteen `POINT_Wn_*` frames, `STATUS` at its rate, and in lockstep also the rig's
+//! `SYNC` and the `STATUS` that answers it. Commands are sporadic
 //! and not counted; a rig that sends them often must leave room.
 
-use crate::frame::{CONTACT, STATUS, SYNC};
+use crate::frame::{CONTACT, POINT, STATUS, SYNC};
 
 /// The bus-load limit `railslip hil` enforces unless told otherwise.
 pub const LOAD_LIMIT: f64 = 0.7;
@@ -44,6 +45,8 @@ pub struct BusConfig {
     pub publish_hz: f64,
     /// Lockstep: one `SYNC` in and one `STATUS` out per publish period.
     pub lockstep: bool,
+    /// Per-point frames: the sixteen `POINT_Wn_*` frames every publish period as well.
+    pub points: bool,
 }
 
 /// The load of a [`BusConfig`].
@@ -53,7 +56,7 @@ pub struct BusLoad {
     pub load_fraction: f64,
     /// Frames per second.
     pub frames_per_s: f64,
-    /// Worst-case time of one 8-byte contact frame, s.
+    /// Worst-case time of one 8-byte contact frame, s (point frames are the same length).
     pub contact_frame_s: f64,
 }
 
@@ -97,10 +100,15 @@ pub fn load(cfg: &BusConfig) -> BusLoad {
         (p / status_every_ticks(p) as f64, 0.0)
     };
     let sync = frame_s(usize::from(SYNC.len), cfg);
-    let busy = 8.0 * p * contact + status_hz * status + sync_hz * sync;
+    let point = frame_s(usize::from(POINT[0].len), cfg);
+    let points_per_tick = if cfg.points { POINT.len() as f64 } else { 0.0 };
+    let contacts_per_tick = CONTACT.len() as f64;
+    let busy = p * (contacts_per_tick * contact + points_per_tick * point)
+        + status_hz * status
+        + sync_hz * sync;
     BusLoad {
         load_fraction: busy,
-        frames_per_s: 8.0 * p + status_hz + sync_hz,
+        frames_per_s: p * (contacts_per_tick + points_per_tick) + status_hz + sync_hz,
         contact_frame_s: contact,
     }
 }
@@ -124,6 +132,7 @@ mod tests {
             fd_data_bitrate: None,
             publish_hz: 100.0,
             lockstep: false,
+            points: false,
         };
         let l = load(&cfg);
         // 800 contact frames + 10 STATUS per second, 135 bits each.
@@ -139,10 +148,50 @@ mod tests {
             fd_data_bitrate: None,
             publish_hz: 400.0,
             lockstep: true,
+            points: false,
         };
         let l = load(&cfg);
         let expect = 400.0 * (9.0 * 135.0 + 65.0) / 1e6;
         assert!((l.load_fraction - expect).abs() < 1e-12);
+    }
+
+    /// The figures the README quotes: 500 kbit/s at 100 Hz, and the lockstep rehearsal at
+    /// 1 Mbit/s, 400 Hz, each without and with the point frames.
+    #[test]
+    fn point_frames_add_sixteen_contact_sized_frames_per_period() {
+        let rt = BusConfig {
+            bitrate: 500_000.0,
+            fd_data_bitrate: None,
+            publish_hz: 100.0,
+            lockstep: false,
+            points: true,
+        };
+        let l = load(&rt);
+        assert!(
+            (l.load_fraction - 2410.0 * 135.0 / 500_000.0).abs() < 1e-12,
+            "{l:?}"
+        );
+        assert_eq!(l.frames_per_s, 2410.0);
+        assert!(l.load_fraction <= LOAD_LIMIT);
+        let ls = BusConfig {
+            bitrate: 1_000_000.0,
+            publish_hz: 400.0,
+            lockstep: true,
+            points: false,
+            ..rt
+        };
+        assert!((load(&ls).load_fraction - 0.512).abs() < 1e-12);
+        let with_points = load(&BusConfig { points: true, ..ls }).load_fraction;
+        assert!((with_points - 400.0 * (25.0 * 135.0 + 65.0) / 1e6).abs() < 1e-12);
+        assert!(with_points > LOAD_LIMIT, "needs a lower rate or CAN FD");
+        let fd = load(&BusConfig {
+            points: true,
+            fd_data_bitrate: Some(2_000_000.0),
+            publish_hz: 100.0,
+            lockstep: false,
+            bitrate: 500_000.0,
+        });
+        assert!(fd.load_fraction < 0.5 * l.load_fraction, "{fd:?}");
     }
 
     #[test]
@@ -152,6 +201,7 @@ mod tests {
             fd_data_bitrate: None,
             publish_hz: 200.0,
             lockstep: false,
+            points: false,
         };
         let fd = BusConfig {
             fd_data_bitrate: Some(2_000_000.0),

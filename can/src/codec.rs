@@ -1,4 +1,4 @@
-//! The two codec entry points the plant uses every publish tick, and the generic decoder
+//! The codec entry points the plant uses every publish tick, and the generic decoder
 //! a recorder or a log reader uses for any railslip frame. All of it is `no_std` and
 //! allocation-free: frames go into a caller's [`heapless::Vec`].
 
@@ -7,12 +7,15 @@ use railslip_core::wagon::dof::WheelId;
 
 use crate::error::DecodeError;
 use crate::frame::{
-    CONTACT, Format, Frame, FrameId, Inbound, Message, Signal, decode_inbound, encode_contact,
-    message_by_id,
+    CONTACT, Format, Frame, FrameId, Inbound, Message, POINT, Point, Signal, decode_inbound,
+    encode_contact, encode_point, message_by_id,
 };
 
 /// Frames one publish tick produces: the eight contact frames, plus room for a `STATUS`.
 pub const FRAMES_PER_TICK: usize = CONTACT.len() + 1;
+
+/// Frames [`encode_points`] adds to a tick: two points of eight wheels.
+pub const POINT_FRAMES_PER_TICK: usize = POINT.len();
 
 /// What [`encode`] did.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -85,6 +88,53 @@ pub fn encode<const N: usize>(
         let _ = frames.push(frame);
         done.frames += 1;
         done.clipped += usize::from(clipped);
+    }
+    Ok(done)
+}
+
+/// Appends the sixteen `POINT_Wn_TREAD` / `POINT_Wn_FLANGE` frames of `out` to `frames`, in
+/// identifier order (wheel 1 tread, wheel 1 flange, wheel 2 tread, …), with publish counter
+/// `counter` (mod 16): the same counter as the tick's [`encode`] frames.
+///
+/// # Errors
+///
+/// [`CapacityError`] when fewer than sixteen slots are free; nothing is appended then.
+///
+/// # Example
+///
+/// ```
+/// use railslip_can::{encode, encode_points, Format, FRAMES_PER_TICK, POINT_FRAMES_PER_TICK};
+/// use railslip_core::sim::StepOutput;
+///
+/// let mut frames = heapless::Vec::<_, { FRAMES_PER_TICK + POINT_FRAMES_PER_TICK }>::new();
+/// encode(&StepOutput::default(), 0, Format::Classic, &mut frames).unwrap();
+/// let done = encode_points(&StepOutput::default(), 0, Format::Classic, &mut frames).unwrap();
+/// assert_eq!(done.frames, 16);
+/// assert_eq!(frames[8].id().raw(), 0x190);
+/// ```
+pub fn encode_points<const N: usize>(
+    out: &StepOutput,
+    counter: u8,
+    format: Format,
+    frames: &mut heapless::Vec<Frame, N>,
+) -> Result<Encoded, CapacityError> {
+    let free = N - frames.len();
+    if free < POINT.len() {
+        return Err(CapacityError {
+            capacity: free,
+            needed: POINT.len(),
+        });
+    }
+    let mut done = Encoded::default();
+    for wheel in WheelId::ALL {
+        for point in Point::ALL {
+            let p = &out.wheel(wheel).points[point.index()];
+            let (frame, clipped) = encode_point(wheel, point, p, counter, format);
+            // NOTE: cannot fail, the free slots were checked above.
+            let _ = frames.push(frame);
+            done.frames += 1;
+            done.clipped += usize::from(clipped);
+        }
     }
     Ok(done)
 }
@@ -194,6 +244,49 @@ mod tests {
             })
         );
         assert!(frames.is_empty());
+    }
+
+    #[test]
+    fn encode_points_fills_sixteen_frames_in_id_order() {
+        let mut out = StepOutput::default();
+        for (i, w) in out.wheels.iter_mut().enumerate() {
+            for (p, pt) in w.points.iter_mut().enumerate() {
+                pt.normal_n = 1_000.0 * (2 * i + p) as f64;
+                pt.adhesion = if p == 1 {
+                    Adhesion::Slip
+                } else {
+                    Adhesion::Stick
+                };
+            }
+        }
+        out.wheels[4].points[1].frictional_power_w = 1e6;
+        let mut frames = heapless::Vec::<Frame, POINT_FRAMES_PER_TICK>::new();
+        let done = encode_points(&out, 11, Format::Classic, &mut frames).expect("encode");
+        assert_eq!(
+            done,
+            Encoded {
+                frames: 16,
+                clipped: 1
+            }
+        );
+        for (k, f) in frames.iter().enumerate() {
+            let d = decode_signals(f).expect("decode");
+            assert_eq!(d.message.name, POINT[k].name);
+            assert_eq!(f.id().raw(), 0x190 + k as u32);
+            let v: heapless::Vec<f64, 8> = d.values().map(|(_, v)| v).collect();
+            assert_eq!(v[0], 1_000.0 * k as f64);
+            assert_eq!(v[5], (k % 2) as f64);
+            assert_eq!(v[7], 11.0);
+        }
+        let mut short = heapless::Vec::<Frame, 15>::new();
+        assert_eq!(
+            encode_points(&out, 0, Format::Classic, &mut short),
+            Err(CapacityError {
+                capacity: 15,
+                needed: 16
+            })
+        );
+        assert!(short.is_empty());
     }
 
     #[test]

@@ -11,8 +11,10 @@ use std::fmt::Write;
 use crate::frame::{MESSAGES, Message, Sender, Signal};
 
 /// The protocol version written into the DBC's `VERSION` line. Bump it with any change to
-/// an identifier, a layout or a scaling.
-pub const PROTOCOL_VERSION: u32 = 1;
+/// an identifier, a layout, a scaling or a signal's meaning. 2: the per-point frames
+/// `POINT_Wn_TREAD`/`_FLANGE` (0x190–0x19F), and the `CONTACT_Wn` signals defined as the
+/// wheel's track-frame resultant (same layout as 1).
+pub const PROTOCOL_VERSION: u32 = 2;
 
 /// The DBC file.
 pub fn text() -> String {
@@ -71,7 +73,7 @@ fn message(s: &mut String, m: &Message) {
 fn comments(s: &mut String) {
     let _ = writeln!(
         s,
-        "CM_ \"railslip wagon-track plant: contact forces out, friction, speed and control in. Classic CAN, 11-bit ids, little-endian fixed point; physical = raw * factor + offset; out-of-range values saturate and set clipped.\";"
+        "CM_ \"railslip wagon-track plant: contact forces out (per wheel, and per contact point), friction, speed and control in. Classic CAN, 11-bit ids, little-endian fixed point; physical = raw * factor + offset; out-of-range values saturate and set clipped.\";"
     );
     let _ = writeln!(
         s,
@@ -135,6 +137,8 @@ mod tests {
         for name in [
             "CONTACT_W1",
             "CONTACT_W8",
+            "POINT_W1_TREAD",
+            "POINT_W8_FLANGE",
             "STATUS",
             "CMD_FRICTION",
             "CMD_CONTROL",
@@ -144,5 +148,8 @@ mod tests {
         }
         assert!(t.contains(" SG_ normal_force_n : 0|12@1+ (100,0) [0|409500] \"N\" RIG"));
         assert!(t.contains(" SG_ fx_n : 12|13@1- (20,0) [-81920|81900] \"N\" RIG"));
+        assert!(t.contains(" SG_ fx_n : 12|13@1- (40,0) [-163840|163800] \"N\" RIG"));
+        assert!(t.contains(" SG_ slip_velocity_mps : 38|10@1+ (0.005,0) [0|5.115] \"m/s\" RIG"));
+        assert!(t.starts_with("VERSION \"railslip protocol 2\""));
     }
 }

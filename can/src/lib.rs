@@ -6,11 +6,12 @@
 //!
 //! ## Layers, top down
 //!
-//! - [`codec`]: [`encode`] a step's output into the eight `CONTACT_Wn` frames, and
-//!   [`decode`] the frames the plant takes (commands, control, sync); [`decode_signals`]
+//! - [`codec`]: [`encode`] a step's output into the eight `CONTACT_Wn` frames (one per
+//!   wheel), [`encode_points`] into the sixteen `POINT_Wn_TREAD`/`_FLANGE` frames (one per
+//!   wheel and contact point), and [`decode`] the frames the plant takes (commands, control, sync); [`decode_signals`]
 //!   reads any railslip frame as a DBC decoder does. `no_std`, no allocation.
 //! - [`frame`]: [`Frame`], the message tables ([`frame::MESSAGES`]) and each message's
-//!   layout: `CONTACT_W1`…`CONTACT_W8`, `STATUS`, `CMD_FRICTION`, `CMD_SPEED`,
+//!   layout: `CONTACT_W1`…`CONTACT_W8`, `POINT_W1_TREAD`…`POINT_W8_FLANGE`, `STATUS`, `CMD_FRICTION`, `CMD_SPEED`,
 //!   `CMD_CONTROL`, `SYNC`. Fixed-point, little-endian, 11-bit identifiers, at most 8 bytes,
 //!   sent as classic CAN or (optionally) CAN FD. Values outside a signal's range saturate
 //!   and set a `clipped` flag; nothing wraps.
@@ -47,7 +48,10 @@ pub mod error;
 pub mod frame;
 pub mod transport;
 
-pub use codec::{CapacityError, Decoded, Encoded, FRAMES_PER_TICK, decode, decode_signals, encode};
+pub use codec::{
+    CapacityError, Decoded, Encoded, FRAMES_PER_TICK, POINT_FRAMES_PER_TICK, decode,
+    decode_signals, encode, encode_points,
+};
 pub use error::{DecodeError, FrameError};
 pub use frame::{Format, Frame, FrameId, StandardId};
 pub use transport::{SendError, Transport};

@@ -44,6 +44,7 @@ fn config(lockstep: bool, steps: u64, record: Option<PathBuf>) -> HilConfig {
         bitrate: 1_000_000.0,
         fd_data_bitrate: None,
         force_bus_load: false,
+        points: false,
         record,
     }
 }
@@ -56,6 +57,7 @@ fn rig_config(syncs: u64, set_friction: Option<FrictionAt>) -> RigConfig {
         wait_s: 60.0,
         answer_timeout_s: 60.0,
         format: Format::Classic,
+        points: false,
     }
 }
 

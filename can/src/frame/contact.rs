@@ -1,5 +1,8 @@
 //! `CONTACT_W1` … `CONTACT_W8`: one wheel's contact forces per frame, 8 bytes, sent by the
-//! plant at the publish rate.
+//! plant at the publish rate. Each point's own forces are in the `POINT_Wn_*` frames
+//! ([`super::point`]); this frame is the wheel's, defined in `docs/contact-accounting.md`:
+//! the tread and flange points' tangential forces are resolved into the track frame of the
+//! wheelset (x forward, y left, z up) before they are summed.
 //!
 //! | signal | bits | raw | factor | range | unit |
 //! |---|---|---|---|---|---|
@@ -19,6 +22,12 @@
 //! dimensionless plots, which stay below 1 with a 0.001 grid. `counter` is a rolling count
 //! of publish ticks (mod 16), the same in all eight frames of one tick, so a receiver sees a
 //! lost frame; `clipped` says a value in this frame hit its range limit.
+//!
+//! Protocol 2 keeps protocol 1's layout bit for bit and adds the point frames. What changed
+//! is the meaning on a two-point wheel: protocol 1 added the tread's and flange's lateral
+//! forces as numbers across their contact planes and sent the tread's slip state; protocol
+//! 2 sends the track-frame resultant and the wheel's state. On a one-point wheel the
+//! values differ only by the tread's contact angle of a few mrad (cos γ > 0.9999).
 
 use railslip_core::contact::stick_slip::Adhesion;
 use railslip_core::sim::WheelOutput;
@@ -31,17 +40,17 @@ use super::{Format, Frame, FrameId};
 /// The signals of every `CONTACT_Wn` message, by name.
 #[derive(Debug, Clone, Copy)]
 pub struct ContactSignals {
-    /// Total normal force (tread and flange), N.
+    /// N_tread + N_flange, N.
     pub normal_force_n: Signal,
-    /// Longitudinal creep force, N.
+    /// Longitudinal (x) component of the tangential resultant, track frame, N.
     pub fx_n: Signal,
-    /// Lateral creep force, N.
+    /// Lateral (y, +left) component of the tangential resultant, track frame, N.
     pub fy_n: Signal,
-    /// |F_tangential| / static wheel load.
+    /// |tangential resultant (3-D, track frame)| / static wheel load, dimensionless.
     pub creep_force_factor: Signal,
-    /// μs·N / static wheel load.
+    /// μs·(N_tread + N_flange) / static wheel load, dimensionless.
     pub saturation_value: Signal,
-    /// 1 while the tread point slides.
+    /// 1 while the wheel slips (see [`WheelOutput::adhesion`]).
     pub slip: Signal,
     /// 1 when a value of this frame saturated.
     pub clipped: Signal,
@@ -62,7 +71,7 @@ pub const CONTACT_SIGNALS: ContactSignals = ContactSignals {
         max: 409_500.0,
         unit: "N",
         values: &[],
-        comment: "Total normal force of the tread and flange points on the wheel.",
+        comment: "Sum of the tread and flange points' normal forces on the wheel (the paper's N_c).",
     },
     fx_n: Signal {
         name: "fx_n",
@@ -75,7 +84,7 @@ pub const CONTACT_SIGNALS: ContactSignals = ContactSignals {
         max: 81_900.0,
         unit: "N",
         values: &[],
-        comment: "Longitudinal creep force on the wheel, track frame of the wheelset, +forward.",
+        comment: "Longitudinal (x) component of the wheel's tangential (creep) resultant, track frame of the wheelset, +forward.",
     },
     fy_n: Signal {
         name: "fy_n",
@@ -88,7 +97,7 @@ pub const CONTACT_SIGNALS: ContactSignals = ContactSignals {
         max: 81_900.0,
         unit: "N",
         values: &[],
-        comment: "Lateral creep force on the wheel in the contact plane, +left.",
+        comment: "Lateral (y) component of the wheel's tangential (creep) resultant, track frame of the wheelset, +left; each point's force is resolved into the track frame before the sum.",
     },
     creep_force_factor: Signal {
         name: "creep_force_factor",
@@ -101,7 +110,7 @@ pub const CONTACT_SIGNALS: ContactSignals = ContactSignals {
         max: 1.023,
         unit: "",
         values: &[],
-        comment: "Creep force factor: tangential force over static wheel load (dimensionless).",
+        comment: "Creep force factor: magnitude of the wheel's tangential resultant (all three track-frame components) over the static wheel load (dimensionless).",
     },
     saturation_value: Signal {
         name: "saturation_value",
@@ -114,14 +123,14 @@ pub const CONTACT_SIGNALS: ContactSignals = ContactSignals {
         max: 1.023,
         unit: "",
         values: &[],
-        comment: "Saturation value: mu_s times normal force over static wheel load (dimensionless).",
+        comment: "Saturation value: mu_s times the sum of the points' normal forces over the static wheel load (dimensionless).",
     },
     slip: Signal {
         values: &[(0, "stick"), (1, "slip")],
         ..Signal::flag(
             "slip",
             58,
-            "1 while the tread point slides (stick-slip law).",
+            "1 while the wheel slips: any loaded point slides (saturation rule point), or the equivalent single contact does (rule wheel).",
         )
     },
     clipped: Signal::flag(

@@ -7,14 +7,18 @@
 //! | 0x101 | `CMD_FRICTION` | rig | 4 | on demand |
 //! | 0x102 | `CMD_SPEED` | rig | 2 | on demand |
 //! | 0x181–0x188 | `CONTACT_W1` … `CONTACT_W8` | plant | 8 | the publish rate |
+//! | 0x190–0x19F | `POINT_W1_TREAD` … `POINT_W8_FLANGE` | plant | 8 | the publish rate, when on |
 //! | 0x700 | `STATUS` | plant | 8 | ~10 Hz, and one per `SYNC` answer |
 //!
 //! Lower identifiers win arbitration, so `SYNC` comes first (lockstep timing), then the
-//! commands, then the contact data; `STATUS` sits at the bottom, in the place CANopen gives
-//! its heartbeat (0x700 + node). Wheels are numbered 1–8 in the order 1L, 1R, 2L, 2R, …
+//! commands, then the contact data: the eight wheel frames before the sixteen point
+//! frames, so a loaded bus delays the detail rather than the wheels' resultants. `STATUS`
+//! sits at the bottom, in the place CANopen gives its heartbeat (0x700 + node). Wheels are numbered 1–8 in the order 1L, 1R, 2L, 2R, …
 //! (wheelset 1 leads), as in `railslip_core::sim::StepOutput::wheels`.
 
-use super::{CMD_CONTROL, CMD_FRICTION, CMD_SPEED, CONTACT, STATUS, SYNC, Signal, StandardId};
+use super::{
+    CMD_CONTROL, CMD_FRICTION, CMD_SPEED, CONTACT, POINT, STATUS, SYNC, Signal, StandardId,
+};
 
 /// Which node sends a message.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -83,11 +87,14 @@ pub const CMD_FRICTION_ID: u16 = 0x101;
 pub const CMD_SPEED_ID: u16 = 0x102;
 /// `CONTACT_W1` identifier; wheel n (1–8) uses `CONTACT_ID_BASE + n`.
 pub const CONTACT_ID_BASE: u16 = 0x180;
+/// `POINT_W1_TREAD` identifier; wheel n (1–8), point p (0 tread, 1 flange) uses
+/// `POINT_ID_BASE + 2·(n − 1) + p`.
+pub const POINT_ID_BASE: u16 = 0x190;
 /// `STATUS` identifier.
 pub const STATUS_ID: u16 = 0x700;
 
 /// Every railslip message, in identifier order.
-pub static MESSAGES: [&Message; 13] = [
+pub static MESSAGES: [&Message; 29] = [
     &SYNC,
     &CMD_CONTROL,
     &CMD_FRICTION,
@@ -100,6 +107,22 @@ pub static MESSAGES: [&Message; 13] = [
     &CONTACT[5],
     &CONTACT[6],
     &CONTACT[7],
+    &POINT[0],
+    &POINT[1],
+    &POINT[2],
+    &POINT[3],
+    &POINT[4],
+    &POINT[5],
+    &POINT[6],
+    &POINT[7],
+    &POINT[8],
+    &POINT[9],
+    &POINT[10],
+    &POINT[11],
+    &POINT[12],
+    &POINT[13],
+    &POINT[14],
+    &POINT[15],
     &STATUS,
 ];
 
@@ -159,5 +182,7 @@ mod tests {
         }
         assert!(message_by_id(0x7FF).is_none());
         assert_eq!(CONTACT[7].id.get(), CONTACT_ID_BASE + 8);
+        assert_eq!(POINT[0].id.get(), POINT_ID_BASE);
+        assert_eq!(POINT[15].id.get(), POINT_ID_BASE + 15);
     }
 }

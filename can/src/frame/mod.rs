@@ -19,6 +19,7 @@ mod command;
 mod contact;
 mod field;
 pub mod ids;
+mod point;
 mod status;
 mod sync;
 
@@ -30,6 +31,7 @@ pub use self::command::{
 pub use self::contact::{CONTACT, CONTACT_SIGNALS, ContactSignals, encode_contact};
 pub use self::field::Signal;
 pub use self::ids::{MESSAGES, Message, Sender, message_by_id};
+pub use self::point::{POINT, POINT_SIGNALS, Point, PointSignals, encode_point, point_id};
 pub use self::status::{LastError, STATUS, SimState, Status};
 pub use self::sync::{SYNC, decode_sync, encode_sync};
 

@@ -41,6 +41,9 @@ pub struct BusloadArgs {
     /// Count a lockstep rig's SYNC and the STATUS answering it every period.
     #[arg(long)]
     pub lockstep: bool,
+    /// Count the sixteen point frames per period (`railslip hil --points`).
+    #[arg(long)]
+    pub points: bool,
 }
 
 /// `railslip busload`.
@@ -106,6 +109,7 @@ pub fn busload(args: &BusloadArgs) -> Result<BusloadReport, HostError> {
         fd_data_bitrate: data_bitrate,
         publish_hz: args.publish_hz,
         lockstep: args.lockstep,
+        points: args.points,
     });
     Ok(BusloadReport {
         load_fraction: l.load_fraction,

@@ -57,6 +57,10 @@ pub struct HilArgs {
     /// Run even when the frames need more than 70 % of the bus.
     #[arg(long)]
     pub force_bus_load: bool,
+    /// Also publish each wheel's tread and flange point (POINT_Wn_TREAD/_FLANGE, 16 frames
+    /// per tick); the bus-load check counts them.
+    #[arg(long)]
+    pub points: bool,
     /// Write every frame sent as a JSON line.
     #[arg(long)]
     pub record: Option<PathBuf>,
@@ -75,6 +79,7 @@ impl HilArgs {
             bitrate: self.bitrate,
             fd_data_bitrate: self.fd.then_some(self.data_bitrate),
             force_bus_load: self.force_bus_load,
+            points: self.points,
             record: self.record.clone(),
         }
     }
@@ -192,6 +197,9 @@ pub struct RigArgs {
     /// Send CAN FD frames.
     #[arg(long)]
     pub fd: bool,
+    /// Expect the sixteen point frames in every answer (the plant runs with --points).
+    #[arg(long)]
+    pub points: bool,
 }
 
 fn parse_friction(text: &str) -> Result<FrictionAt, String> {
@@ -216,12 +224,13 @@ fn parse_friction(text: &str) -> Result<FrictionAt, String> {
 impl Report for RigReport {
     fn human(&self) -> String {
         format!(
-            "railslip rig: {} syncs answered, {} frames ({} contact), {} missing, {} duplicated, \
+            "railslip rig: {} syncs answered, {} frames ({} contact, {} point), {} missing, {} duplicated, \
              {} counter errors\nplant: step {}, bad frames {}, overruns {}{}\n\
              heartbeats {}, foreign frames {}, decode errors {}, commands sent {}\n",
             self.syncs,
             self.frames_received,
             self.contact_frames,
+            self.point_frames,
             self.missing_frames,
             self.duplicate_frames,
             self.counter_errors,
@@ -255,6 +264,7 @@ pub fn rig(args: &RigArgs, json: bool) -> Result<(), HostError> {
         } else {
             Format::Classic
         },
+        points: args.points,
     };
     let bus = SocketCan::open(&args.iface).map_err(HilError::from)?;
     let recorder = args.record.as_deref().map(Recorder::create).transpose()?;

@@ -1,5 +1,6 @@
 //! Lockstep mode: each `SYNC` advances the plant by one publish period (H/P steps), and the
-//! plant answers with that period's eight contact frames and a `STATUS` (`heartbeat` = 0)
+//! plant answers with that period's eight contact frames (and sixteen point frames, when
+//! on) and a `STATUS` (`heartbeat` = 0)
 //! that closes the answer. Commands received before a `SYNC` apply from the period it
 //! starts. No clock enters the frames, so the stream is a pure function of the scenario
 //! and the commands: bit-identical run after run.

@@ -1,5 +1,5 @@
-//! The HIL plant: the simulation on a CAN bus, streaming contact forces and taking
-//! commands, and its rehearsal peer.
+//! The HIL plant: the simulation on a CAN bus, streaming contact forces (per wheel, and
+//! with `points` per contact point) and taking commands, and its rehearsal peer.
 //!
 //! - [`run`]: the plant over any [`Transport`], in one of two modes:
 //!   - real time ([`realtime`]): steps paced to absolute deadlines at H Hz, contact frames
@@ -65,6 +65,9 @@ pub struct HilConfig {
     pub fd_data_bitrate: Option<f64>,
     /// Run even above [`LOAD_LIMIT`].
     pub force_bus_load: bool,
+    /// `--points`: also publish the sixteen `POINT_Wn_*` frames every tick. Off by default,
+    /// since they triple the frames per tick (and the bus load) of a configuration.
+    pub points: bool,
     /// `--record FILE.jsonl`.
     pub record: Option<PathBuf>,
 }
@@ -122,6 +125,7 @@ impl HilConfig {
             fd_data_bitrate: self.fd_data_bitrate,
             publish_hz: self.publish_hz as f64,
             lockstep: self.lockstep,
+            points: self.points,
         })
     }
 
@@ -230,7 +234,7 @@ pub struct HilReport {
     pub tx_retries: u64,
     /// Frames dropped after the last retry.
     pub frames_dropped: u64,
-    /// Contact frames with a saturated value.
+    /// Contact and point frames with a saturated value.
     pub clipped_frames: u64,
     /// Median wake-up lateness, ns (real time only).
     pub jitter_p50_ns: Option<u64>,
@@ -271,6 +275,7 @@ pub fn run<T: Transport>(
     let decimation = config.decimation()?;
     let limit = config.limit()?;
     let mut session = Session::new(plant, bus, &config.iface, config.format());
+    session.publish_points(config.points);
     if let Some(path) = &config.record {
         session.record_to(Recorder::create(path)?);
     }

@@ -4,8 +4,10 @@
 //! 1. Wait (at most `wait_s`) for the plant's first `STATUS`, so rig and plant can be
 //!    started in either order.
 //! 2. For each of the `syncs` periods: send `SYNC`, then collect the answer: the eight
-//!    `CONTACT_Wn` frames and the `STATUS` with `heartbeat` = 0 that closes it. Check that
-//!    every wheel's frame came exactly once and that the rolling counter advanced by one.
+//!    `CONTACT_Wn` frames, the sixteen `POINT_Wn_*` frames if the plant sends them, and the
+//!    `STATUS` with `heartbeat` = 0 that closes it. Check that every wheel's frame came
+//!    exactly once (with `points`, every point's too) and that the rolling counter, the
+//!    same in all of them, advanced by one.
 //! 3. After the answer to `SYNC` k, send the `--set-friction` command if it is due, so it
 //!    acts from period k + 1 on.
 //!
@@ -16,7 +18,7 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use railslip_can::frame::{CONTACT, Status, encode_friction, encode_sync, ids};
+use railslip_can::frame::{CONTACT, POINT, Status, encode_friction, encode_sync, ids};
 use railslip_can::{Format, Frame, FrameId, Transport, decode_signals};
 use serde::Serialize;
 
@@ -50,6 +52,8 @@ pub struct RigConfig {
     pub answer_timeout_s: f64,
     /// Frame format to send.
     pub format: Format,
+    /// Expect the sixteen point frames in every answer (`railslip hil --points`).
+    pub points: bool,
 }
 
 /// What `railslip rig` prints.
@@ -61,9 +65,12 @@ pub struct RigReport {
     pub frames_received: u64,
     /// Contact frames received.
     pub contact_frames: u64,
-    /// Contact frames missing from answers (expected 8 per period).
+    /// Point frames received.
+    pub point_frames: u64,
+    /// Contact frames missing from answers (expected 8 per period, and 16 point frames
+    /// with `points`).
     pub missing_frames: u64,
-    /// Contact frames that came twice in one answer.
+    /// Contact and point frames that came twice in one answer.
     pub duplicate_frames: u64,
     /// Periods whose rolling counter was not the previous one plus 1 (mod 16), or whose
     /// eight frames disagreed.
@@ -182,7 +189,8 @@ impl<T: Transport> Rig<'_, T> {
     fn answer(&mut self, stop: &AtomicBool) -> Result<Status, HilError> {
         let until = Self::deadline(self.config.answer_timeout_s);
         let mut seen = [0u8; 8];
-        let mut counters: Vec<u8> = Vec::with_capacity(8);
+        let mut seen_points = [0u8; 16];
+        let mut counters: Vec<u8> = Vec::with_capacity(8 + 16);
         while now_ns() < until && !stop.load(Ordering::Relaxed) {
             let Some(frame) = self.receive(50_000)? else {
                 continue;
@@ -193,19 +201,27 @@ impl<T: Transport> Rig<'_, T> {
                     Ok(s) if s.heartbeat => self.report.heartbeats += 1,
                     Ok(s) => {
                         self.record(at, frame);
-                        self.close_period(&seen, &counters, &s);
+                        self.close_period(&seen, &seen_points, &counters, &s);
                         return Ok(s);
                     }
                     Err(_) => self.report.decode_errors += 1,
                 }
-            } else if let Some(w) = contact_wheel(&frame) {
+            } else if let Some(slot) = plant_slot(&frame) {
                 let Ok(d) = decode_signals(&frame) else {
                     self.report.decode_errors += 1;
                     continue;
                 };
                 self.record(at, frame);
-                self.report.contact_frames += 1;
-                seen[w] += 1;
+                match slot {
+                    Slot::Wheel(w) => {
+                        self.report.contact_frames += 1;
+                        seen[w] += 1;
+                    }
+                    Slot::Point(k) => {
+                        self.report.point_frames += 1;
+                        seen_points[k] += 1;
+                    }
+                }
                 let counter = d
                     .raw_values()
                     .find(|(s, _)| s.name == "counter")
@@ -221,9 +237,21 @@ impl<T: Transport> Rig<'_, T> {
         })
     }
 
-    fn close_period(&mut self, seen: &[u8; 8], counters: &[u8], status: &Status) {
+    fn close_period(
+        &mut self,
+        seen: &[u8; 8],
+        seen_points: &[u8; 16],
+        counters: &[u8],
+        status: &Status,
+    ) {
         for &n in seen {
             if n == 0 {
+                self.report.missing_frames += 1;
+            }
+            self.report.duplicate_frames += u64::from(n.saturating_sub(1));
+        }
+        for &n in seen_points {
+            if n == 0 && self.config.points {
                 self.report.missing_frames += 1;
             }
             self.report.duplicate_frames += u64::from(n.saturating_sub(1));
@@ -288,9 +316,20 @@ fn is_status(frame: &Frame) -> bool {
     frame.id().raw() == u32::from(ids::STATUS_ID) && matches!(frame.id(), FrameId::Standard(_))
 }
 
-fn contact_wheel(frame: &Frame) -> Option<usize> {
+/// Where a plant frame of an answer goes: a wheel's contact frame, or a point frame
+/// (index `2·wheel + point`).
+enum Slot {
+    Wheel(usize),
+    Point(usize),
+}
+
+fn plant_slot(frame: &Frame) -> Option<Slot> {
     let FrameId::Standard(id) = frame.id() else {
         return None;
     };
-    CONTACT.iter().position(|m| m.id == id)
+    CONTACT
+        .iter()
+        .position(|m| m.id == id)
+        .map(Slot::Wheel)
+        .or_else(|| POINT.iter().position(|m| m.id == id).map(Slot::Point))
 }

@@ -1,13 +1,16 @@
 //! What both loops share: the plant, the bus, the counters, and the three things the plant
 //! does with the bus: take a frame in (command, control, sync, or a bad frame), publish a
-//! tick's contact frames, and send `STATUS`.
+//! tick's contact frames (and, when on, its point frames), and send `STATUS`.
 //!
 //! Commands enter only here, between steps, so a step stays a pure function of the state
 //! and the commands applied before it. A bad frame is counted, reported in `STATUS` and
 //! changes nothing else.
 
 use railslip_can::frame::{Control, Inbound, LastError, SimState, Status};
-use railslip_can::{FRAMES_PER_TICK, Format, Frame, SendError, Transport, decode, encode};
+use railslip_can::{
+    FRAMES_PER_TICK, Format, Frame, POINT_FRAMES_PER_TICK, SendError, Transport, decode, encode,
+    encode_points,
+};
 
 use super::HilError;
 use super::pacing::{now_ns, sleep_until};
@@ -35,7 +38,7 @@ pub struct Counters {
     /// Full-queue answers (`ENOBUFS`): each was retried after a back-off, or ended in a
     /// drop after the last attempt.
     pub tx_retries: u64,
-    /// Contact frames in which a value saturated.
+    /// Contact and point frames in which a value saturated.
     pub clipped_frames: u64,
     /// Frames rejected: unknown id, wrong length, out of range, remote.
     pub bad_frames: u64,
@@ -63,13 +66,14 @@ pub struct Session<T: Transport> {
     bus: T,
     iface: String,
     format: Format,
+    points: bool,
     counters: Counters,
     last_error: LastError,
     state: SimState,
     snapshot: Vec<u8>,
     snapshot_len: Option<usize>,
     recorder: Option<Recorder>,
-    frames: railslip_can::heapless::Vec<Frame, FRAMES_PER_TICK>,
+    frames: railslip_can::heapless::Vec<Frame, { FRAMES_PER_TICK + POINT_FRAMES_PER_TICK }>,
     last_status_ns: u64,
 }
 
@@ -83,6 +87,7 @@ impl<T: Transport> Session<T> {
             bus,
             iface: iface.to_owned(),
             format,
+            points: false,
             counters: Counters::default(),
             last_error: LastError::None,
             state: SimState::Ready,
@@ -92,6 +97,12 @@ impl<T: Transport> Session<T> {
             frames: railslip_can::heapless::Vec::new(),
             last_status_ns: 0,
         }
+    }
+
+    /// Publishes the sixteen point frames after the contact frames of every tick from now
+    /// on (`railslip hil --points`).
+    pub fn publish_points(&mut self, on: bool) {
+        self.points = on;
     }
 
     /// Records every frame sent from now on.
@@ -242,7 +253,8 @@ impl<T: Transport> Session<T> {
         }
     }
 
-    /// Sends the eight contact frames of the last step.
+    /// Sends the eight contact frames of the last step, then its sixteen point frames if
+    /// they are on, all with the tick's counter.
     ///
     /// # Errors
     ///
@@ -251,7 +263,13 @@ impl<T: Transport> Session<T> {
         self.frames.clear();
         let counter = (self.counters.publish_ticks % 16) as u8;
         // NOTE: `frames` is sized for a tick, so encode cannot run out of room.
-        if let Ok(done) = encode(self.plant.output(), counter, self.format, &mut self.frames) {
+        let out = self.plant.output();
+        if let Ok(done) = encode(out, counter, self.format, &mut self.frames) {
+            self.counters.clipped_frames += done.clipped as u64;
+        }
+        if self.points
+            && let Ok(done) = encode_points(out, counter, self.format, &mut self.frames)
+        {
             self.counters.clipped_frames += done.clipped as u64;
         }
         self.counters.publish_ticks += 1;
