@@ -2,7 +2,7 @@
 //! end to end through the binary.
 
 use railslip_can::frame::{LastError, SimState, Status, encode_friction};
-use railslip_can::{Format, Frame, encode};
+use railslip_can::{Format, Frame, encode, encode_points};
 use railslip_core::sim::StepOutput;
 use railslip_tests::{railslip, railslip_json, railslip_rejects};
 
@@ -134,8 +134,17 @@ fn decode_turns_a_candump_log_into_record_lines() {
         w.fy_n = -3_000.0;
         w.saturation_value = 0.3;
     }
-    let mut frames = railslip_can::heapless::Vec::<Frame, 9>::new();
+    out.wheels[1].points[1].normal_n = 86_000.0;
+    out.wheels[1].points[1].fy_n = 25_800.0;
+    out.wheels[1].points[1].slip_velocity_mps = 0.3;
+    out.wheels[1].points[1].frictional_power_w = 7_700.0;
+    let mut frames = railslip_can::heapless::Vec::<Frame, 25>::new();
     encode(&out, 9, Format::Classic, &mut frames).unwrap();
+    // Two point frames (1L tread, 1R flange) as a rig's capture filter might keep them.
+    let mut points = railslip_can::heapless::Vec::<Frame, 16>::new();
+    encode_points(&out, 9, Format::Classic, &mut points).unwrap();
+    let _ = frames.push(points[0]);
+    let _ = frames.push(points[3]);
     let status = Status {
         step: 100,
         overruns: 0,
@@ -154,6 +163,13 @@ fn decode_turns_a_candump_log_into_record_lines() {
         log.push(candump_line(t, f));
         expect.push(railslip::hil::record::line((t - (t0 + 17)) as f64 / 1e6, f).unwrap());
     }
+    // A point frame cut short is not a railslip frame: skipped, like an unknown id.
+    log.push("(1765000000.008000) vcan0 193#0011".to_string());
+    assert!(
+        expect
+            .iter()
+            .any(|l| l.contains(r#""name":"POINT_W2_FLANGE","signals":{"normal_force_n":86000.0"#))
+    );
     log.push(candump_line(
         t0 + 9000,
         &encode_friction(0.2, 0.1, Format::Classic),
@@ -190,7 +206,7 @@ fn decode_turns_a_candump_log_into_record_lines() {
             report["decoded"].as_u64(),
             report["skipped"].as_u64()
         ),
-        (Some(11), Some(10), Some(1))
+        (Some(14), Some(12), Some(2))
     );
     let file: Vec<String> = std::fs::read_to_string(&jsonl)
         .unwrap()

@@ -2,16 +2,17 @@
 //! (`can-dbc`) and an independent bit extractor (below): every message's id, length and
 //! sender, every signal's start bit, size, byte order, sign, scale, offset, range and unit,
 //! and the value tables. Then the codec's frames, decoded by the DBC's description alone,
-//! give back the values that went in.
+//! give back the values that went in, a real step's point frames give back its
+//! `PointOutput`, and cantools (a second DBC reader) agrees.
 
 use can_dbc::{ByteOrder, Dbc, MessageId, NumericValue, ValueType};
 use railslip_can::frame::{
-    CONTACT, Control, LastError, MESSAGES, SimState, Status, encode_control, encode_friction,
-    encode_speed, encode_sync,
+    CONTACT, Control, LastError, MESSAGES, POINT, POINT_SIGNALS, SimState, Status, encode_control,
+    encode_friction, encode_speed, encode_sync,
 };
-use railslip_can::{Format, Frame, encode};
+use railslip_can::{Format, Frame, POINT_FRAMES_PER_TICK, encode, encode_points};
 use railslip_core::contact::stick_slip::Adhesion;
-use railslip_core::sim::StepOutput;
+use railslip_core::sim::{FLANGE, StepOutput, TREAD};
 
 fn dbc() -> Dbc {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../can/railslip.dbc");
@@ -98,7 +99,18 @@ fn the_required_messages_are_named_in_upper_case() {
     }
     for w in 1..=8 {
         assert!(names.contains(&format!("CONTACT_W{w}").as_str()));
+        for p in ["TREAD", "FLANGE"] {
+            assert!(
+                names.contains(&format!("POINT_W{w}_{p}").as_str()),
+                "{w} {p}"
+            );
+        }
     }
+    assert!(
+        d.version.0.contains("railslip protocol 2"),
+        "{:?}",
+        d.version
+    );
     let contact = &d
         .messages
         .iter()
@@ -264,4 +276,189 @@ fn record_lines_are_what_a_dbc_decoder_reads() {
             assert_eq!(got, value, "{name} in {line}");
         }
     }
+}
+
+/// Point frames read back through the DBC alone: both ends of every range and a value in
+/// between, on every wheel and point, with the tick's counter.
+#[test]
+fn point_frames_read_back_through_the_dbc() {
+    let d = dbc();
+    let s = &POINT_SIGNALS;
+    for (k, (lo, hi)) in [(1.0, 0.0), (0.0, 1.0), (0.25, 0.75)]
+        .into_iter()
+        .enumerate()
+    {
+        let pick = |sig: &railslip_can::frame::Signal| {
+            let v = sig.min * lo + sig.max * hi;
+            sig.physical(sig.to_raw(v).0)
+        };
+        let mut out = StepOutput::default();
+        for w in &mut out.wheels {
+            for p in &mut w.points {
+                p.present = true;
+                p.normal_n = pick(&s.normal_force_n);
+                p.fx_n = pick(&s.fx_n);
+                p.fy_n = pick(&s.fy_n);
+                p.slip_velocity_mps = pick(&s.slip_velocity_mps);
+                p.frictional_power_w = pick(&s.frictional_power_w);
+                p.adhesion = if hi > 0.5 {
+                    Adhesion::Slip
+                } else {
+                    Adhesion::Stick
+                };
+            }
+        }
+        let mut frames = railslip_can::heapless::Vec::<Frame, POINT_FRAMES_PER_TICK>::new();
+        let done = encode_points(&out, k as u8 + 14, Format::Classic, &mut frames).expect("encode");
+        assert_eq!(done.clipped, 0);
+        for (i, f) in frames.iter().enumerate() {
+            assert_eq!(f.id().raw(), u32::from(POINT[i].id.get()));
+            let p = &out.wheels[i / 2].points[i % 2];
+            let v = decode_by_dbc(&d, f);
+            assert_eq!(get(&v, "normal_force_n"), p.normal_n);
+            assert_eq!(get(&v, "fx_n"), p.fx_n);
+            assert_eq!(get(&v, "fy_n"), p.fy_n);
+            assert!((get(&v, "slip_velocity_mps") - p.slip_velocity_mps).abs() < 1e-12);
+            assert_eq!(get(&v, "frictional_power_w"), p.frictional_power_w);
+            assert_eq!(get(&v, "slip"), if hi > 0.5 { 1.0 } else { 0.0 });
+            assert_eq!(get(&v, "clipped"), 0.0);
+            assert_eq!(get(&v, "counter"), ((k + 14) % 16) as f64);
+        }
+    }
+}
+
+/// The paper-240m plant (the HIL's 32-mode size) run into the arc until the leading
+/// high-rail wheel (wheel 2, 1R) is in two-point contact: every point frame of that step,
+/// read through the DBC, equals the step's `PointOutput` within half a resolution step,
+/// and the slip flag is the point's adhesion state.
+#[test]
+fn point_frames_carry_a_real_step_within_resolution() {
+    let d = dbc();
+    let mut s = railslip::scenario::Scenario::resolve("paper-240m").expect("scenario");
+    s.spec.modes = 32;
+    s.params.step_s = 1e-4;
+    let end_m = s.params.curve.total_length_m();
+    let mut plant = s.build().expect("plant");
+    let out = loop {
+        let o = *plant.step().expect("step");
+        if o.wheels[1].points[FLANGE].normal_n > 1_000.0 {
+            break o;
+        }
+        assert!(o.distance_m < end_m, "no flange contact on wheel 1R");
+    };
+    let mut frames = railslip_can::heapless::Vec::<Frame, POINT_FRAMES_PER_TICK>::new();
+    let done = encode_points(&out, 0, Format::Classic, &mut frames).expect("encode");
+    assert_eq!(done.clipped, 0, "a real step stays inside the ranges");
+    let sig = &POINT_SIGNALS;
+    for (i, f) in frames.iter().enumerate() {
+        let p = &out.wheels[i / 2].points[i % 2];
+        let v = decode_by_dbc(&d, f);
+        for (name, value, factor) in [
+            ("normal_force_n", p.normal_n, sig.normal_force_n.factor),
+            ("fx_n", p.fx_n, sig.fx_n.factor),
+            ("fy_n", p.fy_n, sig.fy_n.factor),
+            (
+                "slip_velocity_mps",
+                p.slip_velocity_mps,
+                sig.slip_velocity_mps.factor,
+            ),
+            (
+                "frictional_power_w",
+                p.frictional_power_w,
+                sig.frictional_power_w.factor,
+            ),
+        ] {
+            let got = get(&v, name);
+            assert!(
+                (got - value).abs() <= 0.5 * factor * (1.0 + 1e-9),
+                "{}: {name} = {got}, step {value}",
+                POINT[i].name
+            );
+        }
+        let slip = matches!(p.adhesion, Adhesion::Slip);
+        assert_eq!(
+            get(&v, "slip"),
+            f64::from(u8::from(slip)),
+            "{}",
+            POINT[i].name
+        );
+    }
+    let flange = decode_by_dbc(&d, &frames[2 * 1 + FLANGE]);
+    assert!(get(&flange, "normal_force_n") > 0.0);
+}
+
+/// cantools, a second DBC implementation, reads the committed DBC and decodes every kind
+/// of frame to the values the `--record` lines hold (`scripts/cantools-check`). Skips with
+/// a message where python3 has no cantools (`scripts/setup test` installs it).
+#[test]
+fn cantools_decodes_every_frame_as_the_codec_wrote_it() {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+    let has_cantools = std::process::Command::new("python3")
+        .args(["-c", "import cantools"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !has_cantools {
+        eprintln!("SKIPPED: python3 with cantools is not installed (scripts/setup test)");
+        return;
+    }
+    let mut out = StepOutput::default();
+    for (i, w) in out.wheels.iter_mut().enumerate() {
+        w.normal_n = 120_000.0 + 1_000.0 * i as f64;
+        w.fx_n = -2_340.0;
+        w.fy_n = 15_020.0 - 4_000.0 * i as f64;
+        w.creep_force_factor = 0.287;
+        w.saturation_value = 0.301;
+        w.points[TREAD].normal_n = 64_000.0;
+        w.points[TREAD].fy_n = -19_000.0;
+        w.points[TREAD].slip_velocity_mps = 0.14;
+        w.points[TREAD].frictional_power_w = 2_900.0;
+        w.points[TREAD].adhesion = Adhesion::Slip;
+        w.points[FLANGE].normal_n = 86_000.0 * (i % 2) as f64;
+        w.points[FLANGE].fx_n = -163_840.0;
+        w.points[FLANGE].frictional_power_w = 102_300.0;
+    }
+    let mut frames = railslip_can::heapless::Vec::<Frame, 32>::new();
+    encode(&out, 5, Format::Classic, &mut frames).expect("encode");
+    encode_points(&out, 5, Format::Classic, &mut frames).expect("encode");
+    let status = Status {
+        step: 123_456,
+        overruns: 2,
+        bad_frames: 1,
+        last_error: LastError::WrongLength,
+        fault: false,
+        state: SimState::Running,
+        heartbeat: false,
+    };
+    let extra = [
+        status.encode(Format::Classic),
+        encode_friction(0.3, 0.22, Format::Classic),
+        encode_speed(50.0, Format::Classic),
+        encode_control(Control::Snapshot, Format::Classic),
+        encode_sync(7, Format::Classic),
+    ];
+    let lines: Vec<String> = frames
+        .iter()
+        .chain(extra.iter())
+        .map(|f| railslip::hil::record::line(0.0, f).expect("line"))
+        .collect();
+    let dir = std::env::temp_dir().join(format!("railslip-cantools-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("tmp");
+    let path = dir.join("frames.jsonl");
+    std::fs::write(&path, lines.join("\n") + "\n").expect("write");
+    let run = std::process::Command::new("python3")
+        .arg(format!("{root}/scripts/cantools-check"))
+        .arg(format!("{root}/can/railslip.dbc"))
+        .arg(&path)
+        .output()
+        .expect("python3");
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        run.status.success(),
+        "{stdout}{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    assert!(
+        stdout.contains(&format!("{} passed, 0 failed", lines.len())),
+        "{stdout}"
+    );
 }

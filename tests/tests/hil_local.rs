@@ -189,6 +189,55 @@ fn lockstep_rig_gets_every_frame_and_friction_acts_from_the_next_period() {
     }
 }
 
+/// With `points`, every period answers with W1…W8, then the sixteen point frames in id
+/// order, then STATUS, all with the period's counter; the rig checks them all, and each
+/// point frame holds the point of the same step the wheel frame came from (the two
+/// points' normal forces add up to the wheel's within the 100 N resolution of each).
+#[test]
+fn lockstep_with_points_answers_every_point_of_every_wheel() {
+    let syncs = 40;
+    let bus = LocalBus::new();
+    let (p_end, mut r_end) = (bus.end(), bus.end());
+    let mut cfg = config(true, syncs * D, None);
+    cfg.points = true;
+    // NOTE: 25 frames per period at 400 Hz exceed 70 % of 1 Mbit/s; the in-process bus has
+    // no bit rate, and the refusal itself is checked in
+    // `configurations_are_checked_before_anything_runs`.
+    cfg.force_bus_load = true;
+    let plant_thread =
+        thread::spawn(move || hil::run(&cfg, plant(), p_end, &AtomicBool::new(false)));
+    let path = tmp(&format!("points-{}.jsonl", rand_name()));
+    let rec = Recorder::create(&path).expect("recorder");
+    let mut rc = rig_config(syncs, None);
+    rc.points = true;
+    let rig = rig::run(&rc, &mut r_end, Some(rec), &AtomicBool::new(false)).expect("rig");
+    let hil = plant_thread.join().expect("plant").expect("hil");
+    assert!(rig.complete(), "{rig:?}");
+    assert_eq!(
+        (rig.contact_frames, rig.point_frames),
+        (8 * syncs, 16 * syncs)
+    );
+    assert!(
+        hil.frames_sent >= 25 * syncs + 2,
+        "answers, ready and final STATUS"
+    );
+    let lines = read_jsonl(&path);
+    assert_eq!(lines.len() as u64, 25 * syncs);
+    for (p, period) in lines.chunks(25).enumerate() {
+        for (k, l) in period[8..24].iter().enumerate() {
+            let kind = if k % 2 == 0 { "TREAD" } else { "FLANGE" };
+            assert_eq!(l["name"], format!("POINT_W{}_{kind}", k / 2 + 1));
+            assert_eq!(l["signals"]["counter"], (p % 16) as u64);
+        }
+        for w in 0..8 {
+            let n = |l: &Value| l["signals"]["normal_force_n"].as_f64().unwrap();
+            let sum = n(&period[8 + 2 * w]) + n(&period[9 + 2 * w]);
+            assert!((sum - n(&period[w])).abs() <= 150.0, "period {p} wheel {w}");
+        }
+        assert_eq!(period[24]["name"], "STATUS");
+    }
+}
+
 /// Two runs with the same scenario and the same command give the same frames, byte for
 /// byte, and the same final state.
 #[test]
@@ -225,6 +274,7 @@ fn bad_frames_are_counted_and_change_no_state() {
         encode_friction(0.2, 0.3, Format::Classic), // μk > μs
         std_frame(0x100, &[9]),                     // no action 9
         std_frame(0x181, &[0; 8]),                  // the plant's own id
+        std_frame(0x19F, &[0; 8]),                  // a point frame, also the plant's
         Frame::new(FrameId::Extended(0x101), Format::Classic, &[0; 4]).unwrap(),
         Frame::remote(FrameId::Standard(StandardId::new(0x101).unwrap()), 4).unwrap(),
         std_frame(0x080, &[]), // SYNC without its byte
@@ -489,6 +539,16 @@ fn configurations_are_checked_before_anything_runs() {
         c.check().is_ok(),
         "CAN FD, 1 Mbit/s nominal and 5 Mbit/s data, fits"
     );
+    // The point frames count: 500 kbit/s at 100 Hz fits with them (65 %), and the
+    // lockstep rehearsal at 400 Hz on 1 Mbit/s does not (138 %).
+    let mut c = config(false, 100, None);
+    c.points = true;
+    c.bitrate = 500_000.0;
+    c.publish_hz = 100;
+    assert!(c.check().is_ok());
+    let mut c = config(true, 100, None);
+    c.points = true;
+    assert!(matches!(c.check(), Err(HilError::BusLoad { .. })));
     let mut c = config(false, 100, None);
     c.publish_hz = 300;
     assert!(
