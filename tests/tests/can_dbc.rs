@@ -339,9 +339,10 @@ fn point_frames_carry_a_real_step_within_resolution() {
     s.params.step_s = 1e-4;
     let end_m = s.params.curve.total_length_m();
     let mut plant = s.build().expect("plant");
+    let high_leading = 1; // wheel 1R: the curve turns left
     let out = loop {
         let o = *plant.step().expect("step");
-        if o.wheels[1].points[FLANGE].normal_n > 1_000.0 {
+        if o.wheels[high_leading].points[FLANGE].normal_n > 1_000.0 {
             break o;
         }
         assert!(o.distance_m < end_m, "no flange contact on wheel 1R");
@@ -383,7 +384,7 @@ fn point_frames_carry_a_real_step_within_resolution() {
             POINT[i].name
         );
     }
-    let flange = decode_by_dbc(&d, &frames[2 * 1 + FLANGE]);
+    let flange = decode_by_dbc(&d, &frames[2 * high_leading + FLANGE]);
     assert!(get(&flange, "normal_force_n") > 0.0);
 }
 
