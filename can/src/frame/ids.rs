@@ -13,8 +13,9 @@
 //! Lower identifiers win arbitration, so `SYNC` comes first (lockstep timing), then the
 //! commands, then the contact data: the eight wheel frames before the sixteen point
 //! frames, so a loaded bus delays the detail rather than the wheels' resultants. `STATUS`
-//! sits at the bottom, in the place CANopen gives its heartbeat (0x700 + node). Wheels are numbered 1–8 in the order 1L, 1R, 2L, 2R, …
-//! (wheelset 1 leads), as in `railslip_core::sim::StepOutput::wheels`.
+//! sits at the bottom, in the place CANopen gives its heartbeat (0x700 + node). Wheels are
+//! numbered 1–8 in the order 1L, 1R, 2L, 2R, … (wheelset 1 leads), as in
+//! `railslip_core::sim::StepOutput::wheels`.
 
 use super::{
     CMD_CONTROL, CMD_FRICTION, CMD_SPEED, CONTACT, POINT, STATUS, SYNC, Signal, StandardId,

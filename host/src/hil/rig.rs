@@ -73,7 +73,7 @@ pub struct RigReport {
     /// Contact and point frames that came twice in one answer.
     pub duplicate_frames: u64,
     /// Periods whose rolling counter was not the previous one plus 1 (mod 16), or whose
-    /// eight frames disagreed.
+    /// contact and point frames disagreed on it.
     pub counter_errors: u64,
     /// Heartbeat `STATUS` frames (not recorded).
     pub heartbeats: u64,
