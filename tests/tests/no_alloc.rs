@@ -13,7 +13,7 @@ use std::cell::Cell;
 use railslip::plant::Plant;
 use railslip::scenario::Scenario;
 use railslip_can::heapless::Vec as FrameVec;
-use railslip_can::{FRAMES_PER_TICK, Format, Frame, encode};
+use railslip_can::{FRAMES_PER_TICK, Format, Frame, POINT_FRAMES_PER_TICK, encode, encode_points};
 
 struct Counting;
 
@@ -99,12 +99,12 @@ fn ten_thousand_steps_of_the_full_model_allocate_nothing() {
     assert_eq!(plant.output().step, 10_000);
 }
 
-/// The plant's publish path: a step, then its eight contact frames encoded into a
-/// fixed-capacity frame buffer that is cleared every tick.
+/// The plant's publish path: a step, then its eight contact frames and sixteen point frames
+/// encoded into a fixed-capacity frame buffer that is cleared every tick.
 #[test]
 fn the_can_encode_path_allocates_nothing() {
     let mut plant = paper();
-    let mut frames: FrameVec<Frame, FRAMES_PER_TICK> = FrameVec::new();
+    let mut frames: FrameVec<Frame, { FRAMES_PER_TICK + POINT_FRAMES_PER_TICK }> = FrameVec::new();
     let mut sent = 0;
     let counts = allocations_in(|| {
         for tick in 0..2_000u32 {
@@ -113,6 +113,9 @@ fn the_can_encode_path_allocates_nothing() {
             let done = encode(out, (tick % 16) as u8, Format::Classic, &mut frames)
                 .expect("room for a tick's frames");
             sent += done.frames;
+            let done = encode_points(out, (tick % 16) as u8, Format::Classic, &mut frames)
+                .expect("room for a tick's point frames");
+            sent += done.frames;
         }
     });
     assert_eq!(
@@ -120,7 +123,7 @@ fn the_can_encode_path_allocates_nothing() {
         (0, 0),
         "(allocations, deallocations) in 2 000 ticks"
     );
-    assert_eq!(sent, 16_000);
+    assert_eq!(sent, 48_000);
 }
 
 /// Snapshot into and restore from a buffer allocated beforehand.
