@@ -26,8 +26,8 @@
 //!   covers about 3× it, at 100 N (0.08 % of the static load).
 //! - **Tangential forces** are bounded by μ·N (Coulomb): μ = 0.4 (dry, clean rail; the
 //!   highest value a rig sets in practice) on the 409.5 kN normal range is 164 kN, the
-//!   signed 13-bit range at 40 N. 40 N is 0.06 % of a 64 kN tread load, finer than the
-//!   stick-slip law's own resolution of the force near saturation.
+//!   signed 13-bit range at 40 N. 40 N is 0.06 % of a 64 kN tread load and 0.3 % of its
+//!   μ·N at μ = 0.3. Beyond the range the value saturates and `clipped` is set.
 //! - **Slip velocity** V·√(ξx² + ξy²): a sliding tread at 50 km/h and ξ ≈ 0.01 slips
 //!   at 0.14 m/s, and creepages stay below ~0.05 short of a locked or spinning wheel, so
 //!   0.05 · 100 km/h = 1.4 m/s; 5.1 m/s leaves room for wheel-slide events. 5 mm/s
