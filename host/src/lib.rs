@@ -16,6 +16,7 @@ pub mod cli;
 pub mod contact_table;
 pub mod converge;
 pub mod error;
+pub mod fmu;
 pub mod hil;
 pub mod limits;
 pub mod parallel;

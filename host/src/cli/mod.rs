@@ -8,6 +8,7 @@ pub mod can;
 mod contact;
 mod contact_table;
 mod converge;
+mod fmu;
 pub mod hil;
 mod output;
 mod report;
@@ -77,6 +78,9 @@ pub enum Command {
     /// The step-time distribution on this machine, and whether a step rate fits with a
     /// margin of two.
     Budget(budget::BudgetArgs),
+    /// Build the plant as an FMI 3.0 co-simulation FMU (model description, binary,
+    /// scenario).
+    Fmu(fmu::FmuArgs),
 }
 
 /// Runs a parsed command line, printing its report on stdout.
@@ -100,5 +104,6 @@ pub fn run(cli: Cli) -> Result<(), HostError> {
         Command::Rig(args) => hil::rig(&args, cli.json),
         Command::Decode(args) => can::decode(&args, cli.json),
         Command::Budget(args) => budget::run(&args, cli.json),
+        Command::Fmu(args) => fmu::run(&args, cli.json),
     }
 }
