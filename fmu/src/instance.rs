@@ -304,7 +304,8 @@ impl Instance {
         // NOTE: n is a whole number ≥ 1 and below 2^53 here (H is finite and h ≥ 1e-6 s).
         for _ in 0..n as u64 {
             if let Err(e) = self.plant.step() {
-                let why = format!("step {}: {e}", self.plant.output().step + 1);
+                // NOTE: the error's text names its step.
+                let why = e.to_string();
                 self.logger.error(&format!("fmi3DoStep: the simulation diverged: {why}"));
                 self.fault = Some(why);
                 self.mode = Mode::Faulted;
