@@ -231,7 +231,12 @@ impl Instance {
         let (s, a) = (&self.set, &self.applied);
         let mut out = Vec::new();
         let friction = if (s.cmd_mu_s, s.cmd_mu_k) != (a.cmd_mu_s, a.cmd_mu_k) {
-            Some(("CMD_FRICTION.mu_s", s.cmd_mu_s, "CMD_FRICTION.mu_k", s.cmd_mu_k))
+            Some((
+                "CMD_FRICTION.mu_s",
+                s.cmd_mu_s,
+                "CMD_FRICTION.mu_k",
+                s.cmd_mu_k,
+            ))
         } else if (s.mu_s, s.mu_k) != (a.mu_s, a.mu_k) {
             Some(("mu_s", s.mu_s, "mu_k", s.mu_k))
         } else {
@@ -271,7 +276,9 @@ impl Instance {
         }
         let h = self.plant.params().step_s;
         let n = (step_size_s / h).round();
-        if !(step_size_s.is_finite() && n >= 1.0 && (step_size_s - n * h).abs() <= STEP_TOLERANCE * h)
+        if !(step_size_s.is_finite()
+            && n >= 1.0
+            && (step_size_s - n * h).abs() <= STEP_TOLERANCE * h)
         {
             let s = self.refuse(&format!(
                 "fmi3DoStep: communication step {step_size_s} s is not a whole number of \
@@ -306,7 +313,8 @@ impl Instance {
             if let Err(e) = self.plant.step() {
                 // NOTE: the error's text names its step.
                 let why = e.to_string();
-                self.logger.error(&format!("fmi3DoStep: the simulation diverged: {why}"));
+                self.logger
+                    .error(&format!("fmi3DoStep: the simulation diverged: {why}"));
                 self.fault = Some(why);
                 self.mode = Mode::Faulted;
                 return (Status::Error, self.plant.output().time_s);

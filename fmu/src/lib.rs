@@ -165,7 +165,8 @@ fn call_values<T>(
         let (Some(vrs), Some(values)) = (unsafe { slice(vrs, n_vrs) }, unsafe {
             slice_mut(values, n_values)
         }) else {
-            inst.logger.error(&format!("{name}: a null array with a non-zero length"));
+            inst.logger
+                .error(&format!("{name}: a null array with a non-zero length"));
             return Status::Error;
         };
         f(inst, vrs, values)
@@ -210,7 +211,9 @@ extern "C" fn fmi3InstantiateCoSimulation(
 ) -> Fmi3Instance {
     let made = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: FMI passes NUL-terminated strings (or null) valid during the call.
-        let name = unsafe { text(instance_name) }.unwrap_or("railslip").to_string();
+        let name = unsafe { text(instance_name) }
+            .unwrap_or("railslip")
+            .to_string();
         let logger = Logger::new(log_message, instance_environment, logging_on, name);
         if event_mode_used {
             logger.error(
@@ -220,9 +223,9 @@ extern "C" fn fmi3InstantiateCoSimulation(
             return None;
         }
         // SAFETY: as above.
-        let (Some(token), Some(resources)) =
-            (unsafe { text(instantiation_token) }, unsafe { text(resource_path) })
-        else {
+        let (Some(token), Some(resources)) = (unsafe { text(instantiation_token) }, unsafe {
+            text(resource_path)
+        }) else {
             logger.error(
                 "fmi3InstantiateCoSimulation: no instantiation token or no resource path (the \
                  FMU's scenario is under resources/)",
@@ -244,7 +247,14 @@ extern "C" fn fmi3InstantiateCoSimulation(
                 .replace('\0', " ");
                 if let Ok(msg) = std::ffi::CString::new(msg) {
                     // SAFETY: the importer's callback and environment, for this use.
-                    unsafe { cb(instance_environment, 4, c"logStatusError".as_ptr(), msg.as_ptr()) };
+                    unsafe {
+                        cb(
+                            instance_environment,
+                            4,
+                            c"logStatusError".as_ptr(),
+                            msg.as_ptr(),
+                        )
+                    };
                 }
             }
             std::ptr::null_mut()
@@ -263,7 +273,11 @@ extern "C" fn fmi3InstantiateModelExchange(
     instance_environment: *mut c_void,
     log_message: Option<LogMessage>,
 ) -> Fmi3Instance {
-    refuse_instantiation(log_message, instance_environment, "fmi3InstantiateModelExchange")
+    refuse_instantiation(
+        log_message,
+        instance_environment,
+        "fmi3InstantiateModelExchange",
+    )
 }
 
 /// `fmi3InstantiateScheduledExecution`: not provided (co-simulation only).
@@ -334,7 +348,11 @@ extern "C" fn fmi3EnterInitializationMode(
 /// `fmi3ExitInitializationMode`.
 #[unsafe(no_mangle)]
 extern "C" fn fmi3ExitInitializationMode(instance: Fmi3Instance) -> i32 {
-    call(instance, "fmi3ExitInitializationMode", Instance::exit_initialization_mode)
+    call(
+        instance,
+        "fmi3ExitInitializationMode",
+        Instance::exit_initialization_mode,
+    )
 }
 
 /// `fmi3Terminate`.
@@ -391,9 +409,15 @@ extern "C" fn fmi3GetFloat64(
     values: *mut f64,
     n_values: usize,
 ) -> i32 {
-    call_values(instance, "fmi3GetFloat64", vrs, n_vrs, n_values, values, |i, r, v| {
-        i.get_f64(r, v)
-    })
+    call_values(
+        instance,
+        "fmi3GetFloat64",
+        vrs,
+        n_vrs,
+        n_values,
+        values,
+        |i, r, v| i.get_f64(r, v),
+    )
 }
 
 /// `fmi3SetFloat64`: parameters and inputs.
@@ -434,9 +458,15 @@ extern "C" fn fmi3GetUInt32(
     values: *mut u32,
     n_values: usize,
 ) -> i32 {
-    call_values(instance, "fmi3GetUInt32", vrs, n_vrs, n_values, values, |i, r, v| {
-        i.get_u32(r, v)
-    })
+    call_values(
+        instance,
+        "fmi3GetUInt32",
+        vrs,
+        n_vrs,
+        n_values,
+        values,
+        |i, r, v| i.get_u32(r, v),
+    )
 }
 
 /// `fmi3GetUInt64`.
@@ -448,9 +478,15 @@ extern "C" fn fmi3GetUInt64(
     values: *mut u64,
     n_values: usize,
 ) -> i32 {
-    call_values(instance, "fmi3GetUInt64", vrs, n_vrs, n_values, values, |i, r, v| {
-        i.get_u64(r, v)
-    })
+    call_values(
+        instance,
+        "fmi3GetUInt64",
+        vrs,
+        n_vrs,
+        n_values,
+        values,
+        |i, r, v| i.get_u64(r, v),
+    )
 }
 
 /// `fmi3GetBoolean`.
@@ -462,9 +498,15 @@ extern "C" fn fmi3GetBoolean(
     values: *mut bool,
     n_values: usize,
 ) -> i32 {
-    call_values(instance, "fmi3GetBoolean", vrs, n_vrs, n_values, values, |i, r, v| {
-        i.get_bool(r, v)
-    })
+    call_values(
+        instance,
+        "fmi3GetBoolean",
+        vrs,
+        n_vrs,
+        n_values,
+        values,
+        |i, r, v| i.get_bool(r, v),
+    )
 }
 
 /// Getters and setters of types with no variable this call may reach: value arrays of

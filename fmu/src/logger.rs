@@ -5,8 +5,12 @@
 use std::ffi::{CString, c_char, c_void};
 
 /// `fmi3LogMessageCallback`: (instanceEnvironment, status, category, message).
-pub type LogMessage =
-    unsafe extern "C" fn(env: *mut c_void, status: i32, category: *const c_char, msg: *const c_char);
+pub type LogMessage = unsafe extern "C" fn(
+    env: *mut c_void,
+    status: i32,
+    category: *const c_char,
+    msg: *const c_char,
+);
 
 /// Where an instance's messages go.
 pub struct Logger {

@@ -105,7 +105,8 @@ impl Fmu {
         let so = dir.join(format!("binaries/x86_64-linux/{identifier}.so"));
         // SAFETY: the FMU binary has no initialisers with preconditions.
         let lib = unsafe { libloading::Library::new(&so) }.expect("dlopen the FMU binary");
-        let resources = CString::new(format!("{}/", dir.join("resources").display())).expect("path");
+        let resources =
+            CString::new(format!("{}/", dir.join("resources").display())).expect("path");
         let name = CString::new("rust-test").expect("name");
         let logs: Box<Logs> = Box::new(Mutex::new(Vec::new()));
         type Instantiate = unsafe extern "C" fn(
@@ -183,7 +184,12 @@ impl Fmu {
             f(self.instance, false, 0.0, 0.0, false, 0.0)
         };
         assert_eq!(s, OK, "{:?}", self.logs());
-        assert_eq!(self.call0("fmi3ExitInitializationMode"), OK, "{:?}", self.logs());
+        assert_eq!(
+            self.call0("fmi3ExitInitializationMode"),
+            OK,
+            "{:?}",
+            self.logs()
+        );
     }
 
     fn do_step(&self, t: f64, step: f64) -> i32 {
@@ -201,7 +207,16 @@ impl Fmu {
         // SAFETY: FMI 3.0's fmi3DoStep, with pointers to locals.
         unsafe {
             let f = self.lib.get::<DoStep>(b"fmi3DoStep").expect("symbol");
-            f(self.instance, t, step, false, &mut a, &mut b, &mut c, &mut last)
+            f(
+                self.instance,
+                t,
+                step,
+                false,
+                &mut a,
+                &mut b,
+                &mut c,
+                &mut last,
+            )
         }
     }
 
@@ -220,7 +235,13 @@ impl Fmu {
         // SAFETY: FMI 3.0's getter signature, with arrays of the lengths passed.
         let s = unsafe {
             let f = self.lib.get::<Get<T>>(func.as_bytes()).expect("symbol");
-            f(self.instance, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len())
+            f(
+                self.instance,
+                vrs.as_ptr(),
+                vrs.len(),
+                values.as_mut_ptr(),
+                values.len(),
+            )
         };
         (s, values)
     }
@@ -243,7 +264,13 @@ impl Fmu {
         // SAFETY: FMI 3.0's fmi3SetFloat64, with arrays of the lengths passed.
         unsafe {
             let f = self.lib.get::<Set>(b"fmi3SetFloat64").expect("symbol");
-            f(self.instance, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len())
+            f(
+                self.instance,
+                vrs.as_ptr(),
+                vrs.len(),
+                values.as_ptr(),
+                values.len(),
+            )
         }
     }
 }
@@ -291,7 +318,10 @@ fn wheel_columns() -> Vec<(String, String)> {
     for w in 0..8 {
         let label = format!("w{}{}", w / 2 + 1, if w % 2 == 0 { 'l' } else { 'r' });
         for (fmi, csv) in signals {
-            out.push((format!("CONTACT_W{}.{fmi}", w + 1), format!("{label}_{csv}")));
+            out.push((
+                format!("CONTACT_W{}.{fmi}", w + 1),
+                format!("{label}_{csv}"),
+            ));
         }
     }
     out
@@ -308,7 +338,12 @@ fn after_n_steps_the_outputs_and_state_hash_equal_railslip_run() {
     assert!(fmu.description.contains(r#"fixedInternalStepSize="5e-5""#));
     fmu.init();
     for k in 0..N / 20 {
-        assert_eq!(fmu.do_step(k as f64 * 20.0 * H, 20.0 * H), OK, "{:?}", fmu.logs());
+        assert_eq!(
+            fmu.do_step(k as f64 * 20.0 * H, 20.0 * H),
+            OK,
+            "{:?}",
+            fmu.logs()
+        );
     }
     let out = dir.join("run");
     let summary = railslip_json(&[
@@ -337,12 +372,16 @@ fn after_n_steps_the_outputs_and_state_hash_equal_railslip_run() {
     let column = |name: &str| last[header.iter().position(|h| *h == name).expect(name)];
     let (s, step) = fmu.get::<u64>("fmi3GetUInt64", &["step"]);
     assert_eq!((s, step[0]), (OK, N));
-    assert_eq!(fmu.f64s(&["time", "distance_m"]), [
-        column("time_s"),
-        column("distance_m")
-    ]);
+    assert_eq!(
+        fmu.f64s(&["time", "distance_m"]),
+        [column("time_s"), column("distance_m")]
+    );
     for (fmi, csv) in wheel_columns() {
-        assert_eq!(fmu.f64s(&[&fmi])[0].to_bits(), column(&csv).to_bits(), "{fmi}");
+        assert_eq!(
+            fmu.f64s(&[&fmi])[0].to_bits(),
+            column(&csv).to_bits(),
+            "{fmi}"
+        );
     }
     let slips: Vec<String> = (1..=8).map(|w| format!("CONTACT_W{w}.slip")).collect();
     let slips: Vec<&str> = slips.iter().map(String::as_str).collect();
@@ -373,7 +412,11 @@ fn friction_set_mid_run_acts_from_the_next_step_as_cmd_friction_does() {
         let out = plant.output();
         for w in 0..8 {
             let name = format!("CONTACT_W{}.saturation_value", w + 1);
-            assert_eq!(fmu.f64s(&[&name])[0], out.wheels[w].saturation_value, "{when} {name}");
+            assert_eq!(
+                fmu.f64s(&[&name])[0],
+                out.wheels[w].saturation_value,
+                "{when} {name}"
+            );
         }
     };
     let k = 1000;
@@ -384,7 +427,11 @@ fn friction_set_mid_run_acts_from_the_next_step_as_cmd_friction_does() {
     compare(plant.as_ref(), "before");
     let sat_before = fmu.f64s(&["CONTACT_W1.saturation_value"])[0];
     assert_eq!(fmu.set_f64(&["mu_s", "mu_k"], &[0.2, 0.15]), OK);
-    assert_eq!(fmu.f64s(&["CONTACT_W1.saturation_value"])[0], sat_before, "set, not stepped");
+    assert_eq!(
+        fmu.f64s(&["CONTACT_W1.saturation_value"])[0],
+        sat_before,
+        "set, not stepped"
+    );
     assert_eq!(fmu.do_step(f64::from(k) * H, H), OK);
     plant.apply(Command::friction(0.2, 0.15).expect("command"));
     plant.step().expect("step");
@@ -429,7 +476,10 @@ fn the_fmu_of_the_firmware_configuration_gives_the_firmware_hashes() {
     let mut done = 0;
     for target in CHECKPOINTS {
         if target > done {
-            assert_eq!(fmu.do_step(done as f64 * 1e-4, (target - done) as f64 * 1e-4), OK);
+            assert_eq!(
+                fmu.do_step(done as f64 * 1e-4, (target - done) as f64 * 1e-4),
+                OK
+            );
         }
         while sim.state().step < target {
             sim.step().expect("step");
@@ -451,25 +501,55 @@ fn bad_calls_get_an_error_status_and_a_log_line() {
     let errors = |n: usize| {
         let logs = fmu.logs();
         assert_eq!(logs.len(), n, "{logs:?}");
-        assert!(logs.iter().all(|l| l.0 == ERROR && l.1 == "logStatusError"), "{logs:?}");
+        assert!(
+            logs.iter().all(|l| l.0 == ERROR && l.1 == "logStatusError"),
+            "{logs:?}"
+        );
     };
     assert_eq!(fmu.do_step(0.0, H), ERROR);
-    assert!(fmu.last_log().contains("fmi3DoStep called in Instantiated mode"), "{}", fmu.last_log());
+    assert!(
+        fmu.last_log()
+            .contains("fmi3DoStep called in Instantiated mode"),
+        "{}",
+        fmu.last_log()
+    );
     assert_eq!(fmu.set_f64(&["mu_s"], &[5.0]), ERROR);
-    assert!(fmu.last_log().contains("mu_s = 5 is outside 0.01..=2; not set"), "{}", fmu.last_log());
+    assert!(
+        fmu.last_log()
+            .contains("mu_s = 5 is outside 0.01..=2; not set"),
+        "{}",
+        fmu.last_log()
+    );
     assert_eq!(fmu.set_f64(&["speed_kmh"], &[f64::NAN]), ERROR);
     assert_eq!(fmu.set_f64(&["distance_m"], &[1.0]), ERROR);
-    assert!(fmu.last_log().contains("is not a parameter or an input"), "{}", fmu.last_log());
+    assert!(
+        fmu.last_log().contains("is not a parameter or an input"),
+        "{}",
+        fmu.last_log()
+    );
     let (s, _) = fmu.get::<f64>("fmi3GetFloat64", &["state_hash_hi"]);
     assert_eq!(s, ERROR);
-    assert!(fmu.last_log().contains("not a Float64 variable"), "{}", fmu.last_log());
+    assert!(
+        fmu.last_log().contains("not a Float64 variable"),
+        "{}",
+        fmu.last_log()
+    );
     errors(5);
     fmu.init();
     assert_eq!(fmu.do_step(0.0, 1.5 * H), ERROR);
-    assert!(fmu.last_log().contains("not a whole number of internal steps"), "{}", fmu.last_log());
+    assert!(
+        fmu.last_log()
+            .contains("not a whole number of internal steps"),
+        "{}",
+        fmu.last_log()
+    );
     assert_eq!(fmu.set_f64(&["mu_k"], &[0.5]), OK);
     assert_eq!(fmu.do_step(0.0, H), ERROR);
-    assert!(fmu.last_log().contains("mu_k = 0.5 is above mu_s = 0.3"), "{}", fmu.last_log());
+    assert!(
+        fmu.last_log().contains("mu_k = 0.5 is above mu_s = 0.3"),
+        "{}",
+        fmu.last_log()
+    );
     errors(7);
     // Still usable: put μk back and step.
     assert_eq!(fmu.set_f64(&["mu_k"], &[0.22]), OK);
@@ -480,7 +560,11 @@ fn bad_calls_get_an_error_status_and_a_log_line() {
     // A wrong token: no instance, and the reason.
     let wrong = Fmu::open(&dir.join("unzipped"), Some("{not-this-fmu}"));
     assert!(wrong.instance.is_null());
-    assert!(wrong.last_log().contains("instantiation token"), "{:?}", wrong.logs());
+    assert!(
+        wrong.last_log().contains("instantiation token"),
+        "{:?}",
+        wrong.logs()
+    );
 
     // doStep after a fault.
     let ddir = tmp("derail");
@@ -499,13 +583,21 @@ fn bad_calls_get_an_error_status_and_a_log_line() {
         }
     }
     assert_eq!(status, ERROR, "the derailment must fault the plant");
-    assert!(derail.last_log().contains("the simulation diverged"), "{:?}", derail.logs());
+    assert!(
+        derail.last_log().contains("the simulation diverged"),
+        "{:?}",
+        derail.logs()
+    );
     let (s, fault) = derail.get::<bool>("fmi3GetBoolean", &["fault"]);
     assert_eq!((s, fault[0]), (OK, true));
     let now = derail.f64s(&["time"])[0];
     assert!(now >= t, "{now} {t}");
     assert_eq!(derail.do_step(now, 100.0 * H), ERROR);
-    assert!(derail.last_log().contains("fmi3DoStep after a fault"), "{:?}", derail.logs());
+    assert!(
+        derail.last_log().contains("fmi3DoStep after a fault"),
+        "{:?}",
+        derail.logs()
+    );
     assert_eq!(derail.call0("fmi3Reset"), OK);
     let (_, fault) = derail.get::<bool>("fmi3GetBoolean", &["fault"]);
     assert!(!fault[0]);

@@ -40,7 +40,7 @@ pub fn zip(entries: &[Entry]) -> std::io::Result<Vec<u8>> {
     let mut out = Vec::new();
     let mut central = Vec::new();
     for e in entries {
-        let mut enc = flate2::write::DeflateEncoder::new(Vec::new(), flate2::Compression::default());
+        let mut enc = flate2::write::DeflateEncoder::new(Vec::new(), flate2::Compression::fast());
         enc.write_all(&e.bytes)?;
         let data = enc.finish()?;
         let crc = crc32fast::hash(&e.bytes);

@@ -138,7 +138,10 @@ pub fn model_description(header: &Header, variables: &[Variable]) -> String {
         x.push_str("/>\n");
     }
     x.push_str("  </ModelVariables>\n  <ModelStructure>\n");
-    for v in variables.iter().filter(|v| v.causality == Causality::Output) {
+    for v in variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+    {
         let _ = writeln!(x, r#"    <Output valueReference="{}"/>"#, v.vr);
     }
     for v in variables.iter().filter(|v| {

@@ -247,47 +247,171 @@ pub fn variables(starts: Starts) -> Vec<Variable> {
     let mu_range = Some((MU_MIN, MU_PARAMETER_MAX));
     let input_range = Some((MU_MIN, MU_INPUT_MAX));
     let clamp_input = |mu: f64| mu.clamp(MU_MIN, MU_INPUT_MAX);
-    push(0, "time", T::Float64, C::Independent, "continuous", Some("s"), None, Start::None,
-        "simulated time, steps taken times the internal step h", Q::Time);
-    push(1, "mu_s", T::Float64, C::Parameter, "tunable", None, mu_range,
+    push(
+        0,
+        "time",
+        T::Float64,
+        C::Independent,
+        "continuous",
+        Some("s"),
+        None,
+        Start::None,
+        "simulated time, steps taken times the internal step h",
+        Q::Time,
+    );
+    push(
+        1,
+        "mu_s",
+        T::Float64,
+        C::Parameter,
+        "tunable",
+        None,
+        mu_range,
         Start::Float(starts.mu_s),
         "static friction coefficient (dimensionless), from the next step on; at least mu_k",
-        Q::MuS);
-    push(2, "mu_k", T::Float64, C::Parameter, "tunable", None, mu_range,
+        Q::MuS,
+    );
+    push(
+        2,
+        "mu_k",
+        T::Float64,
+        C::Parameter,
+        "tunable",
+        None,
+        mu_range,
         Start::Float(starts.mu_k),
         "kinetic friction coefficient (dimensionless), from the next step on; at most mu_s",
-        Q::MuK);
-    push(3, "speed_kmh", T::Float64, C::Parameter, "tunable", Some("km/h"),
-        Some(SPEED_RANGE_KMH), Start::Float(starts.speed_kmh),
+        Q::MuK,
+    );
+    push(
+        3,
+        "speed_kmh",
+        T::Float64,
+        C::Parameter,
+        "tunable",
+        Some("km/h"),
+        Some(SPEED_RANGE_KMH),
+        Start::Float(starts.speed_kmh),
         "running speed from the next step on (CMD_SPEED); below the lowest speed the step \
-         holds the run diverges and the FMU faults", Q::SpeedKmh);
-    push(4, "CMD_FRICTION.mu_s", T::Float64, C::Input, "discrete", None, input_range,
+         holds the run diverges and the FMU faults",
+        Q::SpeedKmh,
+    );
+    push(
+        4,
+        "CMD_FRICTION.mu_s",
+        T::Float64,
+        C::Input,
+        "discrete",
+        None,
+        input_range,
         Start::Float(clamp_input(starts.mu_s)),
         "friction setpoint, static coefficient (dimensionless): a change of either input \
-         acts from the next step on, as a CMD_FRICTION frame does", Q::CmdMuS);
-    push(5, "CMD_FRICTION.mu_k", T::Float64, C::Input, "discrete", None, input_range,
+         acts from the next step on, as a CMD_FRICTION frame does",
+        Q::CmdMuS,
+    );
+    push(
+        5,
+        "CMD_FRICTION.mu_k",
+        T::Float64,
+        C::Input,
+        "discrete",
+        None,
+        input_range,
         Start::Float(clamp_input(starts.mu_k)),
         "friction setpoint, kinetic coefficient (dimensionless), at most CMD_FRICTION.mu_s",
-        Q::CmdMuK);
-    push(6, "step_s", T::Float64, C::CalculatedParameter, "fixed", Some("s"), None,
+        Q::CmdMuK,
+    );
+    push(
+        6,
+        "step_s",
+        T::Float64,
+        C::CalculatedParameter,
+        "fixed",
+        Some("s"),
+        None,
         Start::None,
-        "internal step h: every communication step is a whole number of these", Q::StepS);
-    push(7, "modes", T::UInt32, C::CalculatedParameter, "fixed", None, None, Start::None,
-        "Fourier modes per rail field of the modal track", Q::Modes);
-    push(8, "distance_m", T::Float64, C::Output, "continuous", Some("m"), None, Start::None,
-        "station of the car body's centre along the alignment", Q::DistanceM);
-    push(9, "step", T::UInt64, C::Output, "discrete", None, None, Start::None,
-        "internal steps taken since the start", Q::Step);
-    push(10, "state_hash_hi", T::UInt32, C::Output, "discrete", None, None, Start::None,
+        "internal step h: every communication step is a whole number of these",
+        Q::StepS,
+    );
+    push(
+        7,
+        "modes",
+        T::UInt32,
+        C::CalculatedParameter,
+        "fixed",
+        None,
+        None,
+        Start::None,
+        "Fourier modes per rail field of the modal track",
+        Q::Modes,
+    );
+    push(
+        8,
+        "distance_m",
+        T::Float64,
+        C::Output,
+        "continuous",
+        Some("m"),
+        None,
+        Start::None,
+        "station of the car body's centre along the alignment",
+        Q::DistanceM,
+    );
+    push(
+        9,
+        "step",
+        T::UInt64,
+        C::Output,
+        "discrete",
+        None,
+        None,
+        Start::None,
+        "internal steps taken since the start",
+        Q::Step,
+    );
+    push(
+        10,
+        "state_hash_hi",
+        T::UInt32,
+        C::Output,
+        "discrete",
+        None,
+        None,
+        Start::None,
         "upper 32 bits of the FNV-1a-64 state hash (railslip run's state_hash)",
-        Q::StateHashHi);
-    push(11, "state_hash_lo", T::UInt32, C::Output, "discrete", None, None, Start::None,
-        "lower 32 bits of the FNV-1a-64 state hash", Q::StateHashLo);
-    push(12, "fault", T::Boolean, C::Output, "discrete", None, None, Start::None,
-        "true once a step diverged: doStep is then refused until fmi3Reset", Q::Fault);
+        Q::StateHashHi,
+    );
+    push(
+        11,
+        "state_hash_lo",
+        T::UInt32,
+        C::Output,
+        "discrete",
+        None,
+        None,
+        Start::None,
+        "lower 32 bits of the FNV-1a-64 state hash",
+        Q::StateHashLo,
+    );
+    push(
+        12,
+        "fault",
+        T::Boolean,
+        C::Output,
+        "discrete",
+        None,
+        None,
+        Start::None,
+        "true once a step diverged: doStep is then refused until fmi3Reset",
+        Q::Fault,
+    );
     for wheel in 0..WHEELS {
         let label = wheel_label(wheel);
-        let side = if wheel.is_multiple_of(2) { "left" } else { "right" };
+        let side = if wheel.is_multiple_of(2) {
+            "left"
+        } else {
+            "right"
+        };
         for (signal, (name, unit, meaning)) in WHEEL_SIGNALS.iter().enumerate() {
             let is_slip = signal == 5;
             push(
