@@ -145,7 +145,12 @@ pub fn write_fmu(scenario: &Scenario, library: &Path, out: &Path) -> Result<FmuR
     };
     let vars = variables::variables(Starts::of(scenario));
     let xml = description::model_description(&header, &vars);
-    let so = std::fs::read(library).map_err(|e| HostError::write(library, e))?;
+    let so = std::fs::read(library).map_err(|e| {
+        HostError::Usage(format!(
+            "cannot read the FMU binary {}: {e}",
+            crate::show::excerpt(&library.display().to_string())
+        ))
+    })?;
     let entries = [
         Entry {
             name: "modelDescription.xml".into(),
