@@ -13,6 +13,7 @@ use super::output::{Report, emit};
 use crate::HostError;
 use crate::plant::Plant;
 use crate::plots::{self, RunSeries};
+use crate::run::record::{CREEP_FORCE_FACTOR, POINT_CREEP_FORCE_FACTOR, SATURATION_VALUE};
 use crate::run::stations::{CurveStations, wheelset_offsets_m};
 use crate::run::wheel_stats::DOMINANT_BAND_HZ;
 use crate::run::{RunOptions, RunPlan, RunResult, Summary, simulate};
@@ -55,7 +56,7 @@ impl Report for Summary {
         let mut out = format!(
             "{}: {:.2} s simulated in {:.2} s ({:.1}x real time), {} steps, state hash {}\n\
              speed {:.2} m/s, sleeper passing {:.2} Hz\n\n\
-             wheelset side  stick-slip events slip_m  dominant_Hz wavelength_m max_cff min_margin flange_kN\n",
+             wheelset side  verdict     cycles slip_frac dominant_Hz wavelength_m max_cff min_margin flange_kN\n",
             self.scenario,
             self.sim_s,
             self.wall_s,
@@ -69,12 +70,12 @@ impl Report for Summary {
             |x: Option<f64>, p: usize| x.map_or_else(|| "-".to_string(), |v| format!("{v:.p$}"));
         for w in &self.wheels {
             out.push_str(&format!(
-                "{:8} {:5} {:10} {:6} {:7.2} {:>11} {:>12} {:7.3} {:10.3} {:9.1}\n",
+                "{:8} {:5} {:11} {:6} {:9.2} {:>11} {:>12} {:7.3} {:10.3} {:9.1}\n",
                 w.wheelset,
                 w.side,
-                if w.stick_slip { "yes" } else { "no" },
-                w.slip_events,
-                w.slip_distance_m,
+                w.verdict.name(),
+                w.arc_cycles,
+                w.arc_slip_fraction,
                 opt(w.dominant_hz, 2),
                 opt(w.wavelength_m, 3),
                 w.max_creep_force_factor,
@@ -82,6 +83,10 @@ impl Report for Summary {
                 w.max_flange_normal_n * 1e-3,
             ));
         }
+        out.push_str(
+            "\nverdict and cycles over the arc body (the arc without 5 m at each end; \
+             docs/contact-accounting.md)\n",
+        );
         out
     }
 }
@@ -203,8 +208,13 @@ pub fn write_outputs(
             distance_m: &r.distance_m,
             sample_hz: r.sample_hz,
             speed_mps: result.summary.speed_m_s,
-            creep_force_factor: core::array::from_fn(|i| r.wheels[i][3].as_slice()),
-            saturation_value: core::array::from_fn(|i| r.wheels[i][4].as_slice()),
+            creep_force_factor: core::array::from_fn(|i| {
+                r.wheels[i][CREEP_FORCE_FACTOR].as_slice()
+            }),
+            saturation_value: core::array::from_fn(|i| r.wheels[i][SATURATION_VALUE].as_slice()),
+            point_creep_force_factor: core::array::from_fn(|i| {
+                POINT_CREEP_FORCE_FACTOR.map(|c| r.wheels[i][c].as_slice())
+            }),
             direction: p.curve.direction,
             curve_body_m: core::array::from_fn(|w| {
                 (

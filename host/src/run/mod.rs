@@ -4,6 +4,7 @@
 //! Data flow: [`Scenario`] → [`Plant`] → per-step [`WheelStats`] and [`Record`] →
 //! [`Summary`]. `railslip run`, `sweep` and `report` all go through [`simulate`].
 
+pub mod adhesion_count;
 pub mod record;
 pub mod stations;
 pub mod summary;
@@ -31,8 +32,9 @@ pub const ANALYSIS_HZ: f64 = 2000.0;
 /// (its total is bounded by [`limits::MEMORY_MIB`] before the run).
 const RESERVED_SAMPLES: u64 = 1 << 20;
 
-/// Bytes one record sample keeps: distance, time and six quantities per wheel, as f64.
-pub const RECORD_SAMPLE_BYTES: u64 = 8 * (2 + 6 * WHEELS as u64);
+/// Bytes one record sample keeps: distance, time and the [`record::COLUMNS`] quantities per
+/// wheel, as f64.
+pub const RECORD_SAMPLE_BYTES: u64 = 8 * (2 + record::COLUMNS as u64 * WHEELS as u64);
 
 /// Bytes one arc-series sample keeps, all wheels, with the spectrum's complex work buffer.
 const ARC_SAMPLE_BYTES: u64 = WHEELS as u64 * (8 + 16);
@@ -250,7 +252,7 @@ pub fn simulate(
                 w,
                 station - stations.curve_start_m,
                 ds,
-                stations.on_curve(station),
+                stations.place(station),
             );
             if stations.on_arc(station) {
                 s.sample_arc(w.creep_force_factor, block);
@@ -278,7 +280,7 @@ pub fn simulate(
                 rail_of(&p, i),
                 analysis_hz,
                 out.speed_mps,
-                out.speed_mps / p.track.sleeper_spacing_m,
+                p.track.sleeper_spacing_m,
             );
             wheels.push(row);
         }
