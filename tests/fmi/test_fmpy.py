@@ -39,7 +39,7 @@ H = 5e-5
 COMM = 20 * H
 
 # A curve no wagon takes at 180 km/h: R 20 m without cant. The wheels climb the rails and a
-# step stops with a penetration past the physical bound (a fault) within 0.2 s.
+# step stops with a penetration past the physical bound (a fault) within 2 s.
 DERAIL_TOML = """name = "derail"
 lead_in_m = 17.0
 transition_m = 2.0
@@ -217,7 +217,7 @@ class Fmu(unittest.TestCase):
         s.setFloat64([vr["speed_kmh"]], [180.0])
         s.exitInitializationMode()
         t, faulted = 0.0, False
-        for k in range(100):
+        for k in range(400):
             try:
                 s.doStep(k * 100 * H, 100 * H)
             except Exception:

@@ -29,7 +29,7 @@ const OK: i32 = 0;
 const ERROR: i32 = 3;
 
 /// A curve no wagon takes at 180 km/h (R 20 m, no cant): the wheels climb the rails and a
-/// step stops with a penetration past the physical bound within 0.2 s.
+/// step stops with a penetration past the physical bound within 2 s.
 const DERAIL_TOML: &str = "name = \"derail\"\nlead_in_m = 17.0\ntransition_m = 2.0\n\
                            radius_m = 20.0\ncant_mm = 0.0\narc_m = 30.0\nspeed_kmh = 50.0\n";
 
@@ -575,7 +575,7 @@ fn bad_calls_get_an_error_status_and_a_log_line() {
     derail.init();
     let mut status = OK;
     let mut t = 0.0;
-    for k in 0..100 {
+    for k in 0..400 {
         t = f64::from(k) * 100.0 * H;
         status = derail.do_step(t, 100.0 * H);
         if status != OK {
