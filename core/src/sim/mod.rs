@@ -59,6 +59,7 @@ mod params;
 pub mod snapshot;
 mod stability;
 mod state;
+pub mod state_vector;
 mod step;
 mod wheel_contact;
 
