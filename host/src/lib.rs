@@ -18,6 +18,7 @@ pub mod converge;
 pub mod error;
 pub mod hil;
 pub mod limits;
+pub mod modes;
 pub mod parallel;
 pub mod plant;
 pub mod plots;

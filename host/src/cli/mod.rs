@@ -8,6 +8,7 @@ pub mod can;
 mod contact;
 mod contact_table;
 mod converge;
+pub mod modes;
 pub mod hil;
 mod output;
 mod report;
@@ -61,6 +62,9 @@ pub enum Command {
     /// The convergence study of a scenario over modes × time steps: every per-wheel
     /// quantity against its refinements, and the smallest converged resolution.
     Converge(converge::ConvergeArgs),
+    /// The modes of the coupled wagon–track–contact model linearised about the running
+    /// state at a station: frequency, damping and the DOF groups each is made of.
+    Modes(modes::ModesArgs),
     /// Run every paper scenario and write the findings against the paper's (Markdown).
     Report(report::ReportArgs),
     /// Print the DBC of the CAN protocol (the file can/railslip.dbc).
@@ -93,6 +97,7 @@ pub fn run(cli: Cli) -> Result<(), HostError> {
         Command::Run(args) => run::run(&args, cli.json),
         Command::Sweep(args) => sweep::run(&args, cli.json),
         Command::Converge(args) => converge::run(&args, cli.json),
+        Command::Modes(args) => modes::run(&args, cli.json),
         Command::Report(args) => report::run(&args, cli.json),
         Command::Dbc => can::dbc(),
         Command::Busload(args) => output::emit(&can::busload(&args)?, cli.json),

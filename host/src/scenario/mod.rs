@@ -30,7 +30,8 @@ pub mod spec;
 
 use std::path::Path;
 
-use railslip_core::sim::{ConfigError, SimParams};
+use railslip_core::contact::table::ContactTable;
+use railslip_core::sim::{ConfigError, SimParams, Simulation};
 use railslip_core::track::TrackError;
 use toml_edit::{Item, TableLike};
 
@@ -360,6 +361,18 @@ impl Scenario {
     /// A profile that cannot be read or gives no table, or a [`ConfigError`] from core
     /// (a step above the stability limit names `step_s`).
     pub fn build(&self) -> Result<Box<dyn Plant>, HostError> {
+        let table = self.contact_table()?;
+        let built = plant::build(self.spec.modes, self.params, &table)
+            .ok_or_else(|| self.error_at("modes", "not a built size"))?;
+        built.map_err(|e| self.config_error(&e).into())
+    }
+
+    /// The contact table of the scenario's profiles.
+    ///
+    /// # Errors
+    ///
+    /// A profile that cannot be read or gives no table, naming its key.
+    pub fn contact_table(&self) -> Result<ContactTable, HostError> {
         let wheel = Profile::wheel(&self.spec.wheel_profile)
             .map_err(|e| self.error_at("wheel_profile", e.to_string()))?;
         let rail = Profile::rail(&self.spec.rail_profile)
@@ -368,9 +381,24 @@ impl Scenario {
             .map_err(|e| self.error_at("wheel_profile", e.to_string()))?
             .to_core()
             .map_err(|e| self.error_at("wheel_profile", format!("{e:?}")))?;
-        let built = plant::build(self.spec.modes, self.params, &table)
-            .ok_or_else(|| self.error_at("modes", "not a built size"))?;
-        built.map_err(|e| self.config_error(&e).into())
+        Ok(table)
+    }
+
+    /// The simulation itself at a size known at compile time (`M` modes per field, the
+    /// window of [`plant::WINDOW_BAYS`]), for analyses that need more than the [`Plant`]
+    /// trait (the linearisation of `railslip modes`). `M` must be the scenario's `modes`.
+    ///
+    /// # Errors
+    ///
+    /// As [`Scenario::build`]; `modes` when `M` is not the scenario's mode count.
+    pub fn simulation<const M: usize>(
+        &self,
+    ) -> Result<Simulation<M, { plant::WINDOW_BAYS - 1 }>, HostError> {
+        if self.spec.modes != M {
+            return Err(self.error_at("modes", format!("not {M}")).into());
+        }
+        let table = self.contact_table()?;
+        Simulation::new(self.params, &table).map_err(|e| self.config_error(&e).into())
     }
 
     fn config_error(&self, e: &ConfigError) -> ScenarioError {
