@@ -154,7 +154,10 @@ fn modes_refuses_bad_input_with_exit_2() {
         ),
         (vec!["modes", "paper-240m", "--at-m", "nan"], "--at-m NaN"),
         (vec!["modes", "paper-240m", "--at-m", "0"], "outside"),
-        (vec!["modes", "no-such-case", "--at-m", "150"], "no-such-case"),
+        (
+            vec!["modes", "no-such-case", "--at-m", "150"],
+            "no-such-case",
+        ),
         (
             vec!["modes", "paper-240m", "--at-m", "150", "--to-hz", "-1"],
             "--to-hz",

@@ -139,7 +139,10 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
             (l.track_v, &t.velocity),
             (l.track_a, &t.acceleration),
         ] {
-            for (o, x) in out[range].iter_mut().zip(v.values.iter().flatten().flatten()) {
+            for (o, x) in out[range]
+                .iter_mut()
+                .zip(v.values.iter().flatten().flatten())
+            {
                 *o = *x;
             }
         }
@@ -176,13 +179,7 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
             (l.track_v, &mut t.velocity),
             (l.track_a, &mut t.acceleration),
         ] {
-            for (o, xi) in v
-                .values
-                .iter_mut()
-                .flatten()
-                .flatten()
-                .zip(x[range].iter())
-            {
+            for (o, xi) in v.values.iter_mut().flatten().flatten().zip(x[range].iter()) {
                 *o = *xi;
             }
         }

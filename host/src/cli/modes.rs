@@ -18,10 +18,20 @@ pub struct ModesArgs {
     #[arg(long, value_name = "DIST", allow_hyphen_values = true)]
     pub at_m: f64,
     /// Lowest frequency listed, Hz.
-    #[arg(long, default_value_t = 10.0, value_name = "HZ", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        default_value_t = 10.0,
+        value_name = "HZ",
+        allow_hyphen_values = true
+    )]
     pub from_hz: f64,
     /// Highest frequency listed, Hz.
-    #[arg(long, default_value_t = 60.0, value_name = "HZ", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        default_value_t = 60.0,
+        value_name = "HZ",
+        allow_hyphen_values = true
+    )]
     pub to_hz: f64,
     /// The wheel–rail contact regime held while differentiating: linear (every point
     /// sticks, unsaturated Kalker creep), stick (every point sticks, Kalker saturated by
@@ -29,7 +39,12 @@ pub struct ModesArgs {
     #[arg(long, value_enum, default_value_t = ContactRegime::Linear)]
     pub contact: ContactRegime,
     /// Scales every finite-difference step (for convergence checks), > 0.
-    #[arg(long, default_value_t = 1.0, value_name = "K", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        default_value_t = 1.0,
+        value_name = "K",
+        allow_hyphen_values = true
+    )]
     pub perturbation_scale: f64,
 }
 

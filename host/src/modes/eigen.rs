@@ -282,7 +282,11 @@ mod tests {
         let e = eigenpairs(&j, h, |l| l.im > 0.0).unwrap();
         assert_eq!(e.len(), 1);
         let damped = f * (1.0 - zeta * zeta).sqrt();
-        assert!((e[0].frequency_hz() / damped - 1.0).abs() < 1e-5, "{}", e[0].frequency_hz());
+        assert!(
+            (e[0].frequency_hz() / damped - 1.0).abs() < 1e-5,
+            "{}",
+            e[0].frequency_hz()
+        );
         assert!((e[0].damping_ratio() - zeta).abs() < 1e-5);
     }
 

@@ -142,8 +142,16 @@ mod tests {
         let mass = [2.0; WAGON_DOF];
         let track_mass = vec![1.0; 10 * 32];
         let track_v = vec![Complex::new(0.0, 0.0); 10 * 32];
-        let l = dof::wheel(WheelsetId::ALL[0].wheel(dof::Side::Left), WheelRotation::Spin).get();
-        let r = dof::wheel(WheelsetId::ALL[0].wheel(dof::Side::Right), WheelRotation::Spin).get();
+        let l = dof::wheel(
+            WheelsetId::ALL[0].wheel(dof::Side::Left),
+            WheelRotation::Spin,
+        )
+        .get();
+        let r = dof::wheel(
+            WheelsetId::ALL[0].wheel(dof::Side::Right),
+            WheelRotation::Spin,
+        )
+        .get();
         let mut v = vec![Complex::new(0.0, 0.0); WAGON_DOF];
         v[l] = Complex::new(1.0, 0.0);
         v[r] = Complex::new(-1.0, 0.0);

@@ -154,7 +154,9 @@ pub fn analyse(scenario: &Scenario, opts: &ModesOptions) -> Result<ModesResult, 
         64 => analyse_sized::<64>(scenario, opts),
         128 => analyse_sized::<128>(scenario, opts),
         256 => analyse_sized::<256>(scenario, opts),
-        other => Err(HostError::Usage(format!("modes = {other} is not a built size"))),
+        other => Err(HostError::Usage(format!(
+            "modes = {other} is not a built size"
+        ))),
     }
 }
 
@@ -201,7 +203,8 @@ pub fn run_to<const M: usize, const S: usize>(
     scenario: &str,
 ) -> Result<(), HostError> {
     while sim.state().distance_m < at_m {
-        sim.step().map_err(|e| simulation_error(scenario, &e.to_string()))?;
+        sim.step()
+            .map_err(|e| simulation_error(scenario, &e.to_string()))?;
     }
     Ok(())
 }
@@ -289,8 +292,8 @@ fn analyse_sized<const M: usize>(
     let run = sim.output().wheels.map(|w| w.adhesion);
     hold(&mut sim, opts.contact);
     dodge_window_jump(&mut sim, opts.contact, name)?;
-    let lin = linearise(&sim, &opts.perturbation)
-        .map_err(|e| simulation_error(name, &e.to_string()))?;
+    let lin =
+        linearise(&sim, &opts.perturbation).map_err(|e| simulation_error(name, &e.to_string()))?;
     let modes = modes_of(&sim, &lin, (opts.from_hz, opts.to_hz), name)?;
     let p = sim.params();
     let station_m = sim.state().distance_m;
