@@ -31,7 +31,7 @@ fn lifted_wheelsets_ring_at_the_closed_form_axle_torsion_frequency() {
     let scenario = scenario_32("paper-240m");
     let mut sim: Sim32 = scenario.simulation::<32>().unwrap();
     for w in WheelsetId::ALL {
-        sim.displace(dof::wheelset(w, Translation::Z), 0.02);
+        sim.displace(dof::wheelset(w, Translation::Z), 0.002);
     }
     let lin = linearise(&sim, &Perturbation::DEFAULT).unwrap();
     let found = modes::modes_of(&sim, &lin, (60.0, 90.0), "lifted").unwrap();
