@@ -72,7 +72,7 @@ fn lifted_wheelsets_ring_at_the_closed_form_axle_torsion_frequency() {
 
 /// The reduction to the predicted coordinates rests on the step reading (q, v, a) only
 /// through q̃ = q + h v + h²/4 a and ṽ = v + h/2 a. A change of the state along the null
-/// direction of that map (δa = 1, δv = −h/2, δq = −h²/4 on wagon and track coordinates)
+/// direction of that map (δa = 1, δv = −h/2, δq = +h²/4 on wagon and track coordinates)
 /// must leave the step's result unchanged to round-off; if the step read the acceleration
 /// anywhere else, the dropped eigenvalues would not be zero.
 #[test]
@@ -96,7 +96,7 @@ fn the_step_reads_the_state_only_through_the_predictors() {
         let by = 0.5;
         moved[a.start + k] += by;
         moved[v.start + k] -= 0.5 * h * by;
-        moved[q.start + k] -= 0.25 * h * h * by;
+        moved[q.start + k] += 0.25 * h * h * by;
     }
     let (mut a, mut b) = (sim.clone(), sim.clone());
     b.set_state_vector(&moved).unwrap();
@@ -105,12 +105,25 @@ fn the_step_reads_the_state_only_through_the_predictors() {
     let (mut xa, mut xb) = (vec![0.0; l.len()], vec![0.0; l.len()]);
     a.state_vector(&mut xa).unwrap();
     b.state_vector(&mut xb).unwrap();
-    for (i, (p, r)) in xa.iter().zip(xb.iter()).enumerate() {
-        let scale = p.abs().max(1e-9);
-        assert!(
-            ((p - r) / scale).abs() < 1e-6,
-            "coordinate {i}: {p} against {r}"
-        );
+    // NOTE: round-off of the moved predictor terms, relative to the largest value of the
+    // same part of the state (a near-zero coordinate carries its part's absolute error).
+    for part in [
+        &l.wagon_q,
+        &l.wagon_v,
+        &l.wagon_a,
+        &l.track_q,
+        &l.track_v,
+        &l.track_a,
+        &l.lateral_prev,
+    ] {
+        let big = xa[part.clone()].iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        for i in part.clone() {
+            let (p, r) = (xa[i], xb[i]);
+            assert!(
+                (p - r).abs() <= 1e-6 * p.abs() + 1e-9 * big,
+                "coordinate {i}: {p} against {r} (part max {big})"
+            );
+        }
     }
 }
 

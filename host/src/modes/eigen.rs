@@ -22,11 +22,13 @@
 
 use nalgebra::{Complex, DMatrix, DVector};
 
-/// Relative size below which a subdiagonal entry of the QR iteration counts as zero,
-/// dimensionless. nalgebra's default, machine epsilon, stalls on these maps (their
-/// eigenvalues crowd round 1, and nalgebra has no exceptional shifts); 1e-12 deflates, and
-/// moves an eigenvalue μ by about 1e-12·|T|, which is 2e-8/s on λ = ln(μ)/h at h = 5e-5 s.
-const DEFLATION: f64 = 1e-12;
+/// Relative sizes below which a subdiagonal entry of the QR iteration counts as zero,
+/// dimensionless, tried in turn until one converges. nalgebra's default, machine epsilon,
+/// stalls on these maps (their eigenvalues crowd round 1, some are repeated, and nalgebra
+/// has no exceptional shifts); 1e-12 deflates most, and moves an eigenvalue μ by about
+/// 1e-12·|T|, 2e-8/s on λ = ln(μ)/h at h = 5e-5 s; the looser ones (2e-4/s at 1e-8) are
+/// for maps with many repeated eigenvalues (four identical wheelsets in the air).
+const DEFLATION: [f64; 3] = [1e-12, 1e-10, 1e-8];
 
 /// QR iterations allowed per row before the decomposition is declared failed.
 const MAX_SWEEPS_PER_ROW: usize = 100;
@@ -80,7 +82,11 @@ pub fn eigenpairs(
 ) -> Result<Vec<Eigenpair>, EigenError> {
     let n = map.nrows();
     let (balanced, scale) = balance(map);
-    let schur = nalgebra::linalg::Schur::try_new(balanced, DEFLATION, MAX_SWEEPS_PER_ROW * n)
+    let schur = DEFLATION
+        .iter()
+        .find_map(|&eps| {
+            nalgebra::linalg::Schur::try_new(balanced.clone(), eps, MAX_SWEEPS_PER_ROW * n)
+        })
         .ok_or(EigenError::NoConvergence { dimension: n })?;
     let (q, t) = schur.unpack();
     let mut out = Vec::new();
@@ -144,26 +150,24 @@ fn triangular_eigenvector(
     let n = t.nrows();
     let tiny = f64::EPSILON * t.norm().max(f64::MIN_POSITIVE);
     let mut y = DVector::from_element(n, Complex::new(0.0, 0.0));
-    let top = if pair {
+    if pair {
         // (a − μ)·y₁ + b·y₂ = 0 on the block.
         let (a, b) = (t[(k, k)], t[(k, k + 1)]);
         y[k] = Complex::new(b, 0.0);
         y[k + 1] = mu - a;
-        k
     } else {
         y[k] = Complex::new(1.0, 0.0);
-        k
-    };
+    }
     let end = if pair { k + 2 } else { k + 1 };
-    let mut i = top;
+    let mut i = k;
     while i > 0 {
         let row = i - 1;
         // Is `row` the lower row of a 2×2 block?
         let two = row > 0 && t[(row, row - 1)] != 0.0;
         let rhs = |r: usize, y: &DVector<Complex<f64>>| {
             let mut s = Complex::new(0.0, 0.0);
-            for j in (row + 1)..end {
-                s += y[j] * t[(r, j)];
+            for (j, yj) in y.iter().enumerate().take(end).skip(row + 1) {
+                s += yj * t[(r, j)];
             }
             -s
         };
@@ -208,7 +212,7 @@ pub fn balance(a: &DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>) {
     const RADIX: f64 = 2.0;
     for _sweep in 0..100 {
         let mut converged = true;
-        for i in 0..n {
+        for (i, di) in d.iter_mut().enumerate() {
             let mut c = 0.0;
             let mut r = 0.0;
             for j in 0..n {
@@ -235,7 +239,7 @@ pub fn balance(a: &DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>) {
             }
             if c2 + r2 < 0.95 * s {
                 converged = false;
-                d[i] *= f;
+                *di *= f;
                 // Column i times f, row i divided by f: D⁻¹·B·D with D_ii = f.
                 for j in 0..n {
                     b[(j, i)] *= f;
