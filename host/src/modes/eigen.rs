@@ -276,8 +276,10 @@ mod tests {
         DMatrix::from_row_slice(2, 2, &[c0[0], c1[0], c0[1], c1[1]])
     }
 
-    /// A Newmark oscillator of 20 Hz with 5 % damping comes back at 20 Hz and 5 % (the
-    /// scheme's own frequency error, (ωh)²/12, is 3e-5 % at h = 5e-5 s).
+    /// A Newmark oscillator of 20 Hz with 5 % damping, its forces at the predicted state as
+    /// in railslip's step, comes back at 20 Hz and 5 %: within 5e-4 of the frequency and
+    /// 2e-3 of ζ, the size of the explicit damping's own error (about ζ·ω·h/2 = 1.6e-4 at
+    /// h = 5e-5 s), while a wrong logarithm or a conjugate mix-up would be off by far more.
     #[test]
     fn newmark_oscillator_is_read_back() {
         let (f, zeta, h) = (20.0, 0.05, 5e-5);
@@ -287,11 +289,15 @@ mod tests {
         assert_eq!(e.len(), 1);
         let damped = f * (1.0 - zeta * zeta).sqrt();
         assert!(
-            (e[0].frequency_hz() / damped - 1.0).abs() < 1e-5,
+            (e[0].frequency_hz() / damped - 1.0).abs() < 5e-4,
             "{}",
             e[0].frequency_hz()
         );
-        assert!((e[0].damping_ratio() - zeta).abs() < 1e-5);
+        assert!(
+            (e[0].damping_ratio() - zeta).abs() < 2e-3,
+            "{}",
+            e[0].damping_ratio()
+        );
     }
 
     /// Eigenvectors of a block-diagonal system with rows of wildly different scales satisfy
