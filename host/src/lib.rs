@@ -19,6 +19,7 @@ pub mod error;
 pub mod fmu;
 pub mod hil;
 pub mod limits;
+pub mod modes;
 pub mod parallel;
 pub mod plant;
 pub mod plots;
