@@ -222,7 +222,9 @@ impl<'a> Reader<'a> {
     }
 }
 
-fn crc32(bytes: &[u8]) -> u32 {
+/// The file's CRC-32 (IEEE) of `bytes`: what the last four bytes of a snapshot file hold
+/// for the bytes before them.
+pub fn crc32(bytes: &[u8]) -> u32 {
     let mut c = Crc32::new();
     c.update(bytes);
     c.finish()

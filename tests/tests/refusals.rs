@@ -152,6 +152,35 @@ fn output_rates_the_figures_cannot_use_are_refused_before_the_run() {
     }
 }
 
+/// Values clap itself refuses (not a number, an unknown flag, a missing argument): one
+/// line naming the flag or value and exit 2, not clap's report with usage and tips.
+#[test]
+fn command_lines_clap_refuses_get_one_line_naming_the_flag() {
+    let dir = scratch("clap");
+    let o = dir.join("out");
+    let o = o.to_str().unwrap();
+    for (args, needles) in [
+        (
+            &["run", "paper-240m", "--steps", "abc", "--out", o][..],
+            &["--steps", "abc"][..],
+        ),
+        (
+            &["run", "paper-240m", "--steps", "-5", "--out", o][..],
+            &["-5"][..],
+        ),
+        (
+            &["run", "paper-240m", "--output-hz", "fast", "--out", o][..],
+            &["--output-hz", "fast"][..],
+        ),
+        (&["run", "paper-240m", "--no-such-flag"][..], &["--no-such-flag"][..]),
+        (&["run"][..], &["<SCENARIO>"][..]),
+        (&["sweep", "--jobs", "x"][..], &["--jobs", "x"][..]),
+        (&["no-such-command"][..], &["no-such-command"][..]),
+    ] {
+        refused(&dir, &[], args, needles);
+    }
+}
+
 #[test]
 fn a_snapshot_path_that_cannot_take_a_file_is_refused_before_the_run() {
     let dir = scratch("snapshot");

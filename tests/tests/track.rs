@@ -422,53 +422,56 @@ fn results_converge_when_the_window_grows() {
 
 // ----- host analysis against core's matrix-free products and time stepping -------------
 
-/// The host's dense matrices equal core's matrix-free products on a pseudo-random vector
-/// (relative 1e-12: the same sums in a different order).
-#[test]
-fn host_matrices_equal_core_matrix_free_products() {
-    let track = Box::new(ModalTrack::<32, 15>::new(TrackParams::default()).unwrap());
-    let m = TrackModel::from_track(&track);
-    let mut x = ModalVector::<32>::ZERO;
-    let mut s: u64 = 0x2545_F491_4F6C_DD1D;
-    for v in x.values.iter_mut().flatten().flatten() {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        *v = (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
-    }
-    let groups = [
-        (Direction::Vertical, vec![Field::Vertical, Field::Pitch]),
-        (
-            Direction::Lateral,
-            vec![Field::Lateral, Field::Yaw, Field::Torsion],
-        ),
-    ];
-    let (mut kx, mut cx, mut mx) = (ModalVector::ZERO, ModalVector::ZERO, ModalVector::ZERO);
-    track.apply_stiffness(&x, &mut kx);
-    track.apply_damping(&x, &mut cx);
-    track.apply_mass(&x, &mut mx);
-    for (dir, fields) in groups {
-        let pack = |v: &ModalVector<32>| {
-            nalgebra::DVector::from_iterator(
-                32 * fields.len(),
-                fields
-                    .iter()
-                    .flat_map(|&f| v.field(Rail::Left, f).iter().copied()),
-            )
-        };
-        let xv = pack(&x);
-        for (dense, core) in [
-            (m.stiffness(dir) * &xv, pack(&kx)),
-            (m.damping(dir) * &xv, pack(&cx)),
-            (m.mass(dir).component_mul(&xv), pack(&mx)),
-        ] {
-            let err = (&dense - &core).norm() / core.norm();
-            assert!(err < 1e-12, "{dir:?}: {err}");
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(32))]
+
+    /// The host's dense matrices equal core's matrix-free products on any modal vector
+    /// (relative 1e-12: the same sums in a different order).
+    #[test]
+    fn host_matrices_equal_core_matrix_free_products(
+        // Rails × fields × modes.
+        entries in proptest::collection::vec(-0.5..0.5_f64, 2 * 5 * 32),
+    ) {
+        let track = Box::new(ModalTrack::<32, 15>::new(TrackParams::default()).unwrap());
+        let m = TrackModel::from_track(&track);
+        let mut x = ModalVector::<32>::ZERO;
+        for (v, e) in x.values.iter_mut().flatten().flatten().zip(&entries) {
+            *v = *e;
         }
+        let groups = [
+            (Direction::Vertical, vec![Field::Vertical, Field::Pitch]),
+            (
+                Direction::Lateral,
+                vec![Field::Lateral, Field::Yaw, Field::Torsion],
+            ),
+        ];
+        let (mut kx, mut cx, mut mx) = (ModalVector::ZERO, ModalVector::ZERO, ModalVector::ZERO);
+        track.apply_stiffness(&x, &mut kx);
+        track.apply_damping(&x, &mut cx);
+        track.apply_mass(&x, &mut mx);
+        for (dir, fields) in groups {
+            let pack = |v: &ModalVector<32>| {
+                nalgebra::DVector::from_iterator(
+                    32 * fields.len(),
+                    fields
+                        .iter()
+                        .flat_map(|&f| v.field(Rail::Left, f).iter().copied()),
+                )
+            };
+            let xv = pack(&x);
+            for (dense, core) in [
+                (m.stiffness(dir) * &xv, pack(&kx)),
+                (m.damping(dir) * &xv, pack(&cx)),
+                (m.mass(dir).component_mul(&xv), pack(&mx)),
+            ] {
+                let err = (&dense - &core).norm() / core.norm();
+                proptest::prop_assert!(err < 1e-12, "{dir:?}: {err}");
+            }
+        }
+        // The support part alone, via U Z Uᵀ.
+        let ks = m.support_matrix(Direction::Vertical, Coefficient::Stiffness);
+        proptest::prop_assert!(ks.norm() > 0.0);
     }
-    // The support part alone, via U Z Uᵀ.
-    let ks = m.support_matrix(Direction::Vertical, Coefficient::Stiffness);
-    assert!(ks.norm() > 0.0);
 }
 
 /// Core's time stepping, settled under a constant load with heavy rail damping, reaches the

@@ -657,40 +657,50 @@ mod tests {
         assert_eq!(falling_friction_mu(s, k, 0.0, 7.0), s);
     }
 
-    /// Falling law through `update`: JV at μ(w), never above μs N over seeded random
-    /// inputs (xorshift64*, 50 000 draws; rounding allowance 1e-15), stick/slip reported as
-    /// JV u ≥ 3 at μ(w), transitions reported on change.
-    #[test]
-    fn falling_law_force_bounded_and_reported() {
-        let law = FrictionLaw::new_falling(0.3, 0.22, 0.6).unwrap();
-        let mut st = StickSlipState::default();
-        let mut seed: u64 = 0x1234_5678_9ABC_DEF1;
-        let mut next = move || {
-            seed ^= seed >> 12;
-            seed ^= seed << 25;
-            seed ^= seed >> 27;
-            (seed.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-        };
-        let mut transitions = 0;
-        for _ in 0..50_000 {
-            let lin = CreepForces {
-                fx_n: 2e5 * (next() - 0.5),
-                fy_n: 2e5 * (next() - 0.5),
-                mz_n_m: 100.0 * (next() - 0.5),
-            };
-            let (n, w) = (1e3 + 1.5e5 * next(), 5.0 * next());
-            let before = st.adhesion;
-            let t = st.update(&law, lin, n, w);
-            let mu = falling_friction_mu(0.3, 0.22, 0.6, w);
-            let s = saturate(lin, mu, n);
-            assert_eq!(t.forces, s.forces);
-            assert_eq!(t.mu, mu);
-            assert!(t.forces.tangential_n() <= 0.3 * n * (1.0 + 1e-15));
-            assert_eq!(t.adhesion == Adhesion::Slip, s.saturated);
-            assert_eq!(t.transition.is_some(), before != t.adhesion);
-            transitions += usize::from(t.transition.is_some());
+    /// One `update` input of the falling-law property: linear forces, N, w.
+    fn falling_input() -> impl proptest::strategy::Strategy<Value = (CreepForces, f64, f64)> {
+        use proptest::strategy::Strategy;
+        (
+            -1e5..1e5_f64,
+            -1e5..1e5_f64,
+            -50.0..50.0_f64,
+            1e3..1.51e5_f64,
+            0.0..5.0_f64,
+        )
+            .prop_map(|(fx_n, fy_n, mz_n_m, n, w)| (CreepForces { fx_n, fy_n, mz_n_m }, n, w))
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(500))]
+
+        /// Falling law through `update`, over sequences of inputs (state carried from one
+        /// to the next): JV at μ(w), never above μs N (rounding allowance 1e-15), stick/slip
+        /// reported as JV u ≥ 3 at μ(w), transitions reported on change. Each sequence
+        /// starts sticking (no creep force) and ends far past saturation, so it holds at
+        /// least one stick → slip transition, which must be reported.
+        #[test]
+        fn falling_law_force_bounded_and_reported(
+            inputs in proptest::collection::vec(falling_input(), 0..100),
+        ) {
+            let law = FrictionLaw::new_falling(0.3, 0.22, 0.6).unwrap();
+            let mut st = StickSlipState::default();
+            let stick = (CreepForces::default(), 8e4, 0.0);
+            let slip = (CreepForces { fx_n: 1e6, fy_n: 0.0, mz_n_m: 0.0 }, 8e4, 1.0);
+            let mut transitions = 0;
+            for (lin, n, w) in core::iter::once(stick).chain(inputs).chain([slip]) {
+                let before = st.adhesion;
+                let t = st.update(&law, lin, n, w);
+                let mu = falling_friction_mu(0.3, 0.22, 0.6, w);
+                let s = saturate(lin, mu, n);
+                proptest::prop_assert_eq!(t.forces, s.forces);
+                proptest::prop_assert_eq!(t.mu, mu);
+                proptest::prop_assert!(t.forces.tangential_n() <= 0.3 * n * (1.0 + 1e-15));
+                proptest::prop_assert_eq!(t.adhesion == Adhesion::Slip, s.saturated);
+                proptest::prop_assert_eq!(t.transition.is_some(), before != t.adhesion);
+                transitions += usize::from(t.transition.is_some());
+            }
+            proptest::prop_assert!(transitions > 0);
         }
-        assert!(transitions > 0);
     }
 
     /// At zero slip velocity the falling law is plain JV at μs.

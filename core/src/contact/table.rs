@@ -107,6 +107,8 @@
 
 use core::fmt;
 
+use crate::Short;
+
 /// The number of shift nodes per wheel. The grid is symmetric: node `(LEN - 1) / 2` is
 /// zero shift.
 pub const LEN: usize = 161;
@@ -388,7 +390,9 @@ impl fmt::Display for TableError {
         match *self {
             Self::BadGrid { step_m } => write!(
                 f,
-                "contact table grid step_m = {step_m} is outside (0, {MAX_STEP_M}]"
+                "contact table grid step_m = {} is outside (0, {}]",
+                Short(step_m),
+                Short(MAX_STEP_M)
             ),
             Self::NonFinite {
                 side,
@@ -397,7 +401,9 @@ impl fmt::Display for TableError {
                 value,
             } => write!(
                 f,
-                "contact table, {side} wheel at shift {shift_m} m: {field} = {value} is not finite"
+                "contact table, {side} wheel at shift {} m: {field} = {} is not finite",
+                Short(shift_m),
+                Short(value)
             ),
             Self::NonPositiveRadius {
                 side,
@@ -406,7 +412,9 @@ impl fmt::Display for TableError {
                 value,
             } => write!(
                 f,
-                "contact table, {side} wheel at shift {shift_m} m: {field} = {value} is not positive"
+                "contact table, {side} wheel at shift {} m: {field} = {} is not positive",
+                Short(shift_m),
+                Short(value)
             ),
             Self::OutOfRange {
                 side,
@@ -415,19 +423,25 @@ impl fmt::Display for TableError {
                 value,
             } => write!(
                 f,
-                "contact table, {side} wheel at shift {shift_m} m: {field} = {value} is out of range"
+                "contact table, {side} wheel at shift {} m: {field} = {} is out of range",
+                Short(shift_m),
+                Short(value)
             ),
             Self::NoContact { side, shift_m } => write!(
                 f,
-                "contact table, {side} wheel at shift {shift_m} m: no contact point"
+                "contact table, {side} wheel at shift {} m: no contact point",
+                Short(shift_m)
             ),
             Self::NonFinitePose { shift_m, field } => write!(
                 f,
-                "contact table, wheelset pose at shift {shift_m} m: {field} is not finite"
+                "contact table, wheelset pose at shift {} m: {field} is not finite",
+                Short(shift_m)
             ),
             Self::ShiftOutOfRange { shift_m, max_m } => write!(
                 f,
-                "contact table lookup at shift {shift_m} m is outside [-{max_m}, {max_m}]"
+                "contact table lookup at shift {} m is outside [-{m}, {m}]",
+                Short(shift_m),
+                m = Short(max_m)
             ),
         }
     }

@@ -8,6 +8,7 @@ use core::fmt;
 
 use super::stability::ExplicitTerm;
 use crate::ParamError;
+use crate::Short;
 use crate::contact::table::TableError;
 use crate::track::TrackError;
 use crate::wagon::dof::{DofIndex, WheelId};
@@ -81,16 +82,18 @@ impl fmt::Display for ConfigError {
                 required_m,
             } => write!(
                 f,
-                "contact table covers ±{:.2} mm of lateral shift, the wheels need ±{:.2} mm",
-                covered_m * 1e3,
-                required_m * 1e3
+                "contact table covers ±{} mm of lateral shift, the wheels need ±{} mm",
+                Short(covered_m * 1e3),
+                Short(required_m * 1e3)
             ),
             Self::WindowTooShort {
                 window_m,
                 required_m,
             } => write!(
                 f,
-                "track window of {window_m:.3} m is shorter than the {required_m:.3} m the wagon's contacts and margins need"
+                "track window of {} m is shorter than the {} m the wagon's contacts and margins need",
+                Short(*window_m),
+                Short(*required_m)
             ),
             Self::StepTooLarge {
                 step_s,
@@ -102,7 +105,8 @@ impl fmt::Display for ConfigError {
             } => {
                 write!(
                     f,
-                    "step_s = {step_s:e} is above the stability limit of the {}",
+                    "step_s = {} is above the stability limit of the {}",
+                    Short(*step_s),
                     term.name()
                 )?;
                 if let Some(d) = dof {
@@ -110,7 +114,10 @@ impl fmt::Display for ConfigError {
                 }
                 write!(
                     f,
-                    ": ratio {ratio:.3} ≥ {limit}; use step_s ≤ {largest_step_s:.3e}"
+                    ": ratio {} ≥ {}; use step_s ≤ {}",
+                    Short(*ratio),
+                    Short(*limit),
+                    Short(*largest_step_s)
                 )
             }
             Self::SpeedTooLow {
@@ -120,10 +127,13 @@ impl fmt::Display for ConfigError {
                 largest_step_s,
             } => write!(
                 f,
-                "speed {speed_mps:.4e} m/s is too low for step_s = {step_s:e}: the explicit creep \
-                 damping G·a·b·C/V needs a speed ≥ {lowest_mps:.3e} m/s ({:.3} km/h) at this \
-                 step, or step_s ≤ {largest_step_s:.3e} at this speed",
-                lowest_mps * 3.6
+                "speed {} m/s is too low for step_s = {}: the explicit creep damping G·a·b·C/V \
+                 needs a speed ≥ {} m/s ({} km/h) at this step, or step_s ≤ {} at this speed",
+                Short(*speed_mps),
+                Short(*step_s),
+                Short(*lowest_mps),
+                Short(lowest_mps * 3.6),
+                Short(*largest_step_s)
             ),
         }
     }
@@ -212,9 +222,9 @@ impl fmt::Display for StepError {
                 penetration_m,
             } => write!(
                 f,
-                "wheel {} penetrates the rail by {:.3} mm, past the physical bound",
+                "wheel {} penetrates the rail by {} mm, past the physical bound",
                 wheel_label(wheel),
-                penetration_m * 1e3
+                Short(penetration_m * 1e3)
             ),
             Divergence::TrackState => f.write_str("track state is not finite"),
             Divergence::OutsideWindow { wheel } => {

@@ -4,6 +4,7 @@
 use core::fmt;
 
 use crate::ParamError;
+use crate::Short;
 
 /// Why a track configuration was rejected, or a contact could not be placed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -88,13 +89,17 @@ impl fmt::Display for TrackError {
                 max_m,
             } => write!(
                 f,
-                "track.window.lead_margin_m = {lead_margin_m} is outside (0, {max_m}): \
-                 after a jump the leading contact would leave the window"
+                "track.window.lead_margin_m = {} is outside (0, {}): \
+                 after a jump the leading contact would leave the window",
+                Short(lead_margin_m),
+                Short(max_m)
             ),
             Self::StepTooLarge { time_step_s, ratio } => write!(
                 f,
-                "track.time_step_s = {time_step_s} makes the explicit support terms unstable \
-                 (ratio {ratio} >= 1): use a smaller step, fewer modes per bay or softer supports"
+                "track.time_step_s = {} makes the explicit support terms unstable \
+                 (ratio {} >= 1): use a smaller step, fewer modes per bay or softer supports",
+                Short(time_step_s),
+                Short(ratio)
             ),
             Self::OutsideWindow {
                 x_m,
@@ -102,7 +107,10 @@ impl fmt::Display for TrackError {
                 end_m,
             } => write!(
                 f,
-                "track position x = {x_m} m is outside the window [{start_m}, {end_m}] m"
+                "track position x = {} m is outside the window [{}, {}] m",
+                Short(x_m),
+                Short(start_m),
+                Short(end_m)
             ),
         }
     }

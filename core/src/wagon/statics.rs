@@ -47,7 +47,7 @@ use super::dof::{self, WAGON_DOF, WheelId};
 use super::frames::{BodyFrames, FrameOffsets};
 use crate::contact::hertz::{Curvatures, Elastic, HertzContact};
 use crate::params::WagonParams;
-use crate::{ParamError, ValidRange};
+use crate::{ParamError, Short, ValidRange};
 use core::fmt;
 
 /// Transverse radius of the rail crown under a tread contact (m). SOURCE: physics-data
@@ -109,14 +109,16 @@ impl fmt::Display for StaticsError {
             }
             Self::NotConverged { residual_n, dof } => write!(
                 f,
-                "static equilibrium not reached: residual {residual_n} at {}",
+                "static equilibrium not reached: residual {} N at {}",
+                Short(*residual_n),
                 dof.name()
             ),
             Self::WheelUnloaded { wheel, load_n } => write!(
                 f,
-                "wheel {} ({}) would lift: static load {load_n} N",
+                "wheel {} ({}) would lift: static load {} N",
                 wheel.index(),
-                WHEEL_NAMES[wheel.index()]
+                WHEEL_NAMES[wheel.index()],
+                Short(*load_n)
             ),
         }
     }

@@ -176,8 +176,17 @@ pub fn read(path: &Path) -> Result<Vec<LogFrame>, HilError> {
         path: name.clone(),
         source,
     })?;
-    let text = std::str::from_utf8(&bytes).map_err(|e| HilError::Log {
-        path: name.clone(),
+    parse(&bytes, &name)
+}
+
+/// Every record of a log's bytes; `name` names it in errors.
+///
+/// # Errors
+///
+/// [`HilError::Log`] naming the first bad line (malformed, or not UTF-8 text).
+pub fn parse(bytes: &[u8], name: &str) -> Result<Vec<LogFrame>, HilError> {
+    let text = std::str::from_utf8(bytes).map_err(|e| HilError::Log {
+        path: name.to_owned(),
         line: bytes[..e.valid_up_to()]
             .iter()
             .filter(|&&b| b == b'\n')
@@ -188,7 +197,7 @@ pub fn read(path: &Path) -> Result<Vec<LogFrame>, HilError> {
     let mut out = Vec::new();
     for (i, l) in text.lines().enumerate() {
         let parsed = parse_line(l).map_err(|message| HilError::Log {
-            path: name.clone(),
+            path: name.to_owned(),
             line: i + 1,
             message,
         })?;

@@ -512,44 +512,49 @@ fn pngs_decode_with_text_and_markers() {
     clean_up(&dir);
 }
 
-/// Regression: with 2-pixel data lines, plotters' polygon outline of a min–max envelope
-/// (a jagged stick–slip trace) threw spikes across the whole PNG, far outside the panel.
-/// The title band and the bottom axis-label band must hold no pixel of a data colour.
-#[test]
-fn jagged_lines_spiked_out_of_their_panels() {
-    let mut run = Synthetic::new();
-    // A stick–slip-like trace: a slow build-up, a sudden drop, and noise (a fixed LCG).
-    let mut seed = 12345_u64;
-    for w in 0..8 {
-        run.creep[w] = (0..run.distance_m.len())
-            .map(|i| {
-                seed = seed
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                let noise = (seed >> 40) as f64 / (1u64 << 24) as f64;
-                0.1 + 0.2 * ((i % 97) as f64 / 97.0) + 0.1 * noise
-            })
-            .collect();
-        let creep = run.creep[w].clone();
-        run.saturation[w] = creep
-            .iter()
-            .map(|c| c + 0.05 * (c * 1e3).sin().abs())
-            .collect();
+proptest::proptest! {
+    // NOTE: each case renders a PNG.
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(4))]
+
+    /// Regression: with 2-pixel data lines, plotters' polygon outline of a min–max envelope
+    /// (a jagged stick–slip trace) threw spikes across the whole PNG, far outside the panel.
+    /// The title band and the bottom axis-label band must hold no pixel of a data colour,
+    /// whatever the noise on the trace.
+    #[test]
+    fn jagged_lines_spiked_out_of_their_panels(
+        noise in proptest::collection::vec(0.0..1.0_f64, 4096),
+    ) {
+        let mut run = Synthetic::new();
+        // A stick–slip-like trace: a slow build-up, a sudden drop, and the noise.
+        let len = run.distance_m.len();
+        for w in 0..8 {
+            run.creep[w] = (0..len)
+                .map(|i| {
+                    let n = noise[(w * len + i) % noise.len()];
+                    0.1 + 0.2 * ((i % 97) as f64 / 97.0) + 0.1 * n
+                })
+                .collect();
+            let creep = run.creep[w].clone();
+            run.saturation[w] = creep
+                .iter()
+                .map(|c| c + 0.05 * (c * 1e3).sin().abs())
+                .collect();
+        }
+        let figures = build_figures(&run.series()).unwrap();
+        let (width, height, rgb) = decode_png(&files::render_png(&figures[0]).unwrap());
+        let data = |p: &[u8]| p == [0x1f, 0x5f, 0xbf] || p == [0xd6, 0x27, 0x28];
+        let stray = |rows: std::ops::Range<u32>| {
+            rows.flat_map(|y| (0..width).map(move |x| 3 * (y * width + x) as usize))
+                .filter(|&i| data(&rgb[i..i + 3]))
+                .count()
+        };
+        proptest::prop_assert_eq!(stray(0..45), 0, "data pixels in the title band");
+        proptest::prop_assert_eq!(
+            stray(height - 25..height),
+            0,
+            "data pixels below the bottom axes"
+        );
     }
-    let figures = build_figures(&run.series()).unwrap();
-    let (width, height, rgb) = decode_png(&files::render_png(&figures[0]).unwrap());
-    let data = |p: &[u8]| p == [0x1f, 0x5f, 0xbf] || p == [0xd6, 0x27, 0x28];
-    let stray = |rows: std::ops::Range<u32>| {
-        rows.flat_map(|y| (0..width).map(move |x| 3 * (y * width + x) as usize))
-            .filter(|&i| data(&rgb[i..i + 3]))
-            .count()
-    };
-    assert_eq!(stray(0..45), 0, "data pixels in the title band");
-    assert_eq!(
-        stray(height - 25..height),
-        0,
-        "data pixels below the bottom axes"
-    );
 }
 
 /// A short run that ends before the trailing wheelsets leave the arc: their curve bodies

@@ -30,6 +30,7 @@ pub mod spec;
 
 use std::path::Path;
 
+use railslip_core::contact::table::ContactTable;
 use railslip_core::sim::{ConfigError, SimParams};
 use railslip_core::track::TrackError;
 use toml_edit::{Item, TableLike};
@@ -360,15 +361,35 @@ impl Scenario {
     /// A profile that cannot be read or gives no table, or a [`ConfigError`] from core
     /// (a step above the stability limit names `step_s`).
     pub fn build(&self) -> Result<Box<dyn Plant>, HostError> {
+        self.build_on(&self.contact_table()?)
+    }
+
+    /// The contact table of the scenario's wheel and rail profiles (about 1.5 s for the
+    /// shipped ones): the part of [`Scenario::build`] that depends only on the profiles.
+    ///
+    /// # Errors
+    ///
+    /// A profile that cannot be read or gives no table.
+    pub fn contact_table(&self) -> Result<ContactTable, HostError> {
         let wheel = Profile::wheel(&self.spec.wheel_profile)
             .map_err(|e| self.error_at("wheel_profile", e.to_string()))?;
         let rail = Profile::rail(&self.spec.rail_profile)
             .map_err(|e| self.error_at("rail_profile", e.to_string()))?;
-        let table = contact_table::build(&wheel, &rail, &TableOptions::default())
+        Ok(contact_table::build(&wheel, &rail, &TableOptions::default())
             .map_err(|e| self.error_at("wheel_profile", e.to_string()))?
             .to_core()
-            .map_err(|e| self.error_at("wheel_profile", format!("{e:?}")))?;
-        let built = plant::build(self.spec.modes, self.params, &table)
+            .map_err(|e| self.error_at("wheel_profile", format!("{e:?}")))?)
+    }
+
+    /// Builds the simulation from the parameters on a contact table of the scenario's
+    /// profiles ([`Scenario::contact_table`]), so that scenarios differing only in other
+    /// keys can share one table.
+    ///
+    /// # Errors
+    ///
+    /// A [`ConfigError`] from core, named by the key it concerns.
+    pub fn build_on(&self, table: &ContactTable) -> Result<Box<dyn Plant>, HostError> {
+        let built = plant::build(self.spec.modes, self.params, table)
             .ok_or_else(|| self.error_at("modes", "not a built size"))?;
         built.map_err(|e| self.config_error(&e).into())
     }

@@ -1,6 +1,8 @@
 //! Unit tests of [`ModalTrack`]: construction errors, the matrix-free products, the step's
 //! statics and energy behaviour, the interface, and the window jump.
 
+use proptest::prelude::*;
+
 use super::*;
 use crate::track::support::SupportLayer;
 use crate::track::{PointLoad, RailContactPoint, RailSection, TrackParams, WindowParams};
@@ -11,23 +13,33 @@ fn params() -> TrackParams {
     TrackParams::default()
 }
 
-/// A deterministic pseudo-random modal vector (xorshift), entries in (−1, 1) scaled by 1/n
-/// so the series stay smooth.
-fn pseudo_random<const M: usize>(seed: u64) -> ModalVector<M> {
-    let mut s = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+/// Entries for [`modal_from`]: enough for any mode count the tests use (up to 64).
+const ENTRIES: usize = RAILS * FIELDS * 64;
+
+/// Any modal vector's raw entries, in (−1, 1).
+fn unit_entries() -> impl Strategy<Value = Vec<f64>> {
+    proptest::collection::vec(-1.0..1.0_f64, ENTRIES)
+}
+
+/// A modal vector from entries in (−1, 1), scaled by 1e-3/n so the series stay smooth.
+fn modal_from<const M: usize>(u: &[f64]) -> ModalVector<M> {
     let mut v = ModalVector::ZERO;
+    let mut u = u.iter().cycle();
     for rail in v.values.iter_mut() {
         for field in rail.iter_mut() {
             for (n, x) in field.iter_mut().enumerate() {
-                s ^= s << 13;
-                s ^= s >> 7;
-                s ^= s << 17;
-                let u = (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
-                *x = 1e-3 * u / (n + 1) as f64;
+                *x = 1e-3 * u.next().copied().unwrap_or(0.0) / (n + 1) as f64;
             }
         }
     }
     v
+}
+
+/// A fixed smooth modal vector for tests that need some state but assert for any:
+/// entries 1e-3·sin(k·(i + 1))/n, distinct for each `k`.
+fn smooth<const M: usize>(k: f64) -> ModalVector<M> {
+    let u: Vec<f64> = (0..ENTRIES).map(|i| libm::sin(k * (i + 1) as f64)).collect();
+    modal_from(&u)
 }
 
 // ----- construction ------------------------------------------------------------------
@@ -234,62 +246,66 @@ fn just_below_the_stability_limit_free_vibration_stays_bounded() {
 
 // ----- matrix-free products --------------------------------------------------------
 
-#[test]
-fn stiffness_and_damping_products_are_symmetric() {
-    let t = Small::new(params()).unwrap();
-    let (x, y) = (pseudo_random::<32>(1), pseudo_random::<32>(2));
-    let (mut kx, mut ky) = (ModalVector::ZERO, ModalVector::ZERO);
-    t.apply_stiffness(&x, &mut kx);
-    t.apply_stiffness(&y, &mut ky);
-    let (a, b) = (y.dot(&kx), x.dot(&ky));
-    assert!((a - b).abs() <= 1e-12 * a.abs().max(b.abs()), "{a} {b}");
-    t.apply_damping(&x, &mut kx);
-    t.apply_damping(&y, &mut ky);
-    let (a, b) = (y.dot(&kx), x.dot(&ky));
-    assert!((a - b).abs() <= 1e-12 * a.abs().max(b.abs()), "{a} {b}");
-    // Positive definite on a random vector.
-    t.apply_stiffness(&x, &mut kx);
-    assert!(x.dot(&kx) > 0.0);
-}
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
 
-#[test]
-fn support_product_equals_the_sum_over_sleepers_of_local_springs() {
-    // xᵀK_s x = Σⱼ k_v w(xⱼ)² + k_l (v − e θx)(xⱼ)² + k_r θx(xⱼ)², evaluated with libm::sin.
-    let t = Small::new(params()).unwrap();
-    let x = pseudo_random::<32>(7);
-    let mut kx = ModalVector::ZERO;
-    t.apply_support_stiffness(&x, &mut kx);
-    let s = t.support_equivalent();
-    let e = t.params().rail.foot_offset_m;
-    let l = t.window_length_m();
-    let mut direct = 0.0;
-    for j in 1..16 {
-        let xi = j as f64 * 0.685;
-        for r in 0..2 {
-            let eval = |f: usize| -> f64 {
-                (0..32)
-                    .map(|n| {
-                        x.values[r][f][n]
-                            * libm::sin((n + 1) as f64 * core::f64::consts::PI * xi / l)
-                    })
-                    .sum()
-            };
-            let (w, v, th) = (eval(VERT), eval(LAT), eval(TORS));
-            direct += s.vertical_stiffness_n_per_m * w * w
-                + s.lateral_stiffness_n_per_m * (v - e * th) * (v - e * th)
-                + s.roll_stiffness_n_m_per_rad * th * th;
-        }
+    #[test]
+    fn stiffness_and_damping_products_are_symmetric(ux in unit_entries(), uy in unit_entries()) {
+        let t = Small::new(params()).unwrap();
+        let (x, y) = (modal_from::<32>(&ux), modal_from::<32>(&uy));
+        let (mut kx, mut ky) = (ModalVector::ZERO, ModalVector::ZERO);
+        t.apply_stiffness(&x, &mut kx);
+        t.apply_stiffness(&y, &mut ky);
+        let (a, b) = (y.dot(&kx), x.dot(&ky));
+        prop_assert!((a - b).abs() <= 1e-12 * a.abs().max(b.abs()), "{a} {b}");
+        t.apply_damping(&x, &mut kx);
+        t.apply_damping(&y, &mut ky);
+        let (a, b) = (y.dot(&kx), x.dot(&ky));
+        prop_assert!((a - b).abs() <= 1e-12 * a.abs().max(b.abs()), "{a} {b}");
+        // Positive definite on a random vector.
+        t.apply_stiffness(&x, &mut kx);
+        prop_assert!(x.dot(&kx) > 0.0);
     }
-    let via = x.dot(&kx);
-    assert!((via / direct - 1.0).abs() < 1e-11, "{via} {direct}");
+
+    #[test]
+    fn support_product_equals_the_sum_over_sleepers_of_local_springs(u in unit_entries()) {
+        // xᵀK_s x = Σⱼ k_v w(xⱼ)² + k_l (v − e θx)(xⱼ)² + k_r θx(xⱼ)², evaluated with libm::sin.
+        let t = Small::new(params()).unwrap();
+        let x = modal_from::<32>(&u);
+        let mut kx = ModalVector::ZERO;
+        t.apply_support_stiffness(&x, &mut kx);
+        let s = t.support_equivalent();
+        let e = t.params().rail.foot_offset_m;
+        let l = t.window_length_m();
+        let mut direct = 0.0;
+        for j in 1..16 {
+            let xi = j as f64 * 0.685;
+            for r in 0..2 {
+                let eval = |f: usize| -> f64 {
+                    (0..32)
+                        .map(|n| {
+                            x.values[r][f][n]
+                                * libm::sin((n + 1) as f64 * core::f64::consts::PI * xi / l)
+                        })
+                        .sum()
+                };
+                let (w, v, th) = (eval(VERT), eval(LAT), eval(TORS));
+                direct += s.vertical_stiffness_n_per_m * w * w
+                    + s.lateral_stiffness_n_per_m * (v - e * th) * (v - e * th)
+                    + s.roll_stiffness_n_m_per_rad * th * th;
+            }
+        }
+        let via = x.dot(&kx);
+        prop_assert!((via / direct - 1.0).abs() < 1e-11, "{via} {direct}");
+    }
 }
 
 /// The step's support forces (ΦᵀΦ in closed form, `aliasing.rs`) against the plain
 /// per-sleeper products of `matrices.rs`.
-fn step_support_forces_match_the_products<const M: usize, const S: usize>() {
+fn step_support_forces_match_the_products<const M: usize, const S: usize>(q: &[f64], v: &[f64]) {
     let mut t = ModalTrack::<M, S>::new(params()).unwrap();
-    t.state_mut().displacement = pseudo_random::<M>(3);
-    t.state_mut().velocity = pseudo_random::<M>(5);
+    t.state_mut().displacement = modal_from::<M>(q);
+    t.state_mut().velocity = modal_from::<M>(v);
     t.support_forces();
     let (mut kq, mut cv) = (ModalVector::ZERO, ModalVector::ZERO);
     t.apply_support_stiffness(&t.state().displacement, &mut kq);
@@ -322,14 +338,21 @@ fn step_support_forces_match_the_products<const M: usize, const S: usize>() {
     }
 }
 
-#[test]
-fn step_support_forces_are_the_support_matrix_products() {
-    // Modes that alias once (32 on 16 bays, 21 on 17), none (30 on 30: only the
-    // pinned-pinned mode 30), and over two whole periods 2N (40 on 10 bays).
-    step_support_forces_match_the_products::<32, 15>();
-    step_support_forces_match_the_products::<21, 16>();
-    step_support_forces_match_the_products::<30, 29>();
-    step_support_forces_match_the_products::<40, 9>();
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+
+    #[test]
+    fn step_support_forces_are_the_support_matrix_products(
+        q in unit_entries(),
+        v in unit_entries(),
+    ) {
+        // Modes that alias once (32 on 16 bays, 21 on 17), none (30 on 30: only the
+        // pinned-pinned mode 30), and over two whole periods 2N (40 on 10 bays).
+        step_support_forces_match_the_products::<32, 15>(&q, &v);
+        step_support_forces_match_the_products::<21, 16>(&q, &v);
+        step_support_forces_match_the_products::<30, 29>(&q, &v);
+        step_support_forces_match_the_products::<40, 9>(&q, &v);
+    }
 }
 
 // ----- statics ------------------------------------------------------------------------
@@ -454,7 +477,7 @@ fn deflection_at_midspan_exceeds_that_above_a_sleeper() {
 
 /// A free-vibration start: a smooth initial displacement in every field, at rest.
 fn free_vibration<const M: usize, const S: usize>(t: &mut ModalTrack<M, S>) {
-    let x = pseudo_random::<M>(11);
+    let x = smooth::<M>(11.0);
     t.state_mut().displacement = x;
     t.settle_acceleration();
 }
@@ -544,33 +567,41 @@ fn positions_outside_the_window_are_reported_and_change_nothing() {
     assert_eq!(*t.load(), ModalVector::ZERO);
 }
 
-#[test]
-fn the_rail_point_is_the_series_at_that_point() {
-    let mut t = Small::new(params()).unwrap();
-    let x = pseudo_random::<32>(3);
-    t.state_mut().displacement = x;
-    t.state_mut().velocity = pseudo_random::<32>(4);
-    let xi = 4.321;
-    let p = t.rail_point(Rail::Right, xi).unwrap();
-    let l = t.window_length_m();
-    let series = |f: usize, cosine: bool| -> f64 {
-        (0..32)
-            .map(|n| {
-                let arg = (n + 1) as f64 * core::f64::consts::PI * xi / l;
-                x.values[1][f][n]
-                    * if cosine {
-                        libm::cos(arg)
-                    } else {
-                        libm::sin(arg)
-                    }
-            })
-            .sum()
-    };
-    assert!((p.lateral_m - series(LAT, false)).abs() < 1e-15);
-    assert!((p.vertical_m - series(VERT, false)).abs() < 1e-15);
-    assert!((p.pitch_rad - series(PITCH, true)).abs() < 1e-15);
-    assert!((p.yaw_rad - series(YAW, true)).abs() < 1e-15);
-    assert!((p.torsion_rad - series(TORS, false)).abs() < 1e-15);
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn the_rail_point_is_the_series_at_that_point(
+        q in unit_entries(),
+        v in unit_entries(),
+        at in 0.0..1.0_f64,
+    ) {
+        let mut t = Small::new(params()).unwrap();
+        let x = modal_from::<32>(&q);
+        t.state_mut().displacement = x;
+        t.state_mut().velocity = modal_from::<32>(&v);
+        let xi = at * t.window_length_m();
+        let p = t.rail_point(Rail::Right, xi).unwrap();
+        let l = t.window_length_m();
+        let series = |f: usize, cosine: bool| -> f64 {
+            (0..32)
+                .map(|n| {
+                    let arg = (n + 1) as f64 * core::f64::consts::PI * xi / l;
+                    x.values[1][f][n]
+                        * if cosine {
+                            libm::cos(arg)
+                        } else {
+                            libm::sin(arg)
+                        }
+                })
+                .sum()
+        };
+        prop_assert!((p.lateral_m - series(LAT, false)).abs() < 1e-15);
+        prop_assert!((p.vertical_m - series(VERT, false)).abs() < 1e-15);
+        prop_assert!((p.pitch_rad - series(PITCH, true)).abs() < 1e-15);
+        prop_assert!((p.yaw_rad - series(YAW, true)).abs() < 1e-15);
+        prop_assert!((p.torsion_rad - series(TORS, false)).abs() < 1e-15);
+    }
 }
 
 #[test]
@@ -643,8 +674,8 @@ fn a_jump_preserves_the_rail_deflection_at_the_contact() {
 fn shared_shapes_give_the_same_motion_and_loads() {
     let mut a = Small::new(params()).unwrap();
     let mut b = Small::new(params()).unwrap();
-    a.state_mut().displacement = pseudo_random::<32>(5);
-    b.state_mut().displacement = pseudo_random::<32>(5);
+    a.state_mut().displacement = smooth::<32>(5.0);
+    b.state_mut().displacement = smooth::<32>(5.0);
     let (x, load) = (
         6.1,
         RailLoad {

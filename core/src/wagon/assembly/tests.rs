@@ -1,16 +1,18 @@
+use proptest::prelude::*;
+
 use super::*;
 use crate::alignment::{Alignment, CurveParams};
 use crate::wagon::dof::{Axis, DofIndex, Translation};
 use crate::wagon::frames::wagon_frames;
 
-/// A deterministic pseudo-random state of amplitude `amp` (m, rad) on every DOF.
-fn state(seed: u64, amp: f64) -> [f64; WAGON_DOF] {
-    let mut x = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
-    core::array::from_fn(|_| {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        amp * ((x >> 11) as f64 / (1u64 << 53) as f64 - 0.5)
+/// Any state of amplitude `amp` (m, rad): every DOF in [−amp/2, amp/2).
+fn state(amp: f64) -> impl Strategy<Value = [f64; WAGON_DOF]> {
+    proptest::collection::vec(-0.5..0.5_f64, WAGON_DOF).prop_map(move |u| {
+        let mut x = [0.0; WAGON_DOF];
+        for (x, u) in x.iter_mut().zip(u) {
+            *x = amp * u;
+        }
+        x
     })
 }
 
@@ -66,110 +68,119 @@ fn kind(d: usize) -> (bool, usize) {
     }
 }
 
-#[test]
-fn element_forces_conserve_linear_and_angular_momentum() {
-    // Without external loads and with coincident frames, the element forces on all
-    // translations sum to zero per axis, and their moments about the car body's origin
-    // (body moments plus CoG × force) sum to zero: every element is reciprocal and acts at
-    // one point of both bodies.
-    let p = WagonParams::loaded();
-    let mut s = ElementState::default();
-    for seed in 1..40 {
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    #[test]
+    fn element_forces_conserve_linear_and_angular_momentum(
         // Up to ±5 mm / ±5 mrad: wedges and bowl points slide, some contacts open.
-        let q = state(seed, 1e-2);
-        let v = state(seed + 1000, 0.2);
-        let (f, next) = element_forces(&p, &q, &v, &FrameOffsets::ZERO, &s);
-        s = next;
-        let scale = f.iter().fold(0.0, |m: f64, x| m.max(libm::fabs(*x)));
-        let mut force = [0.0; 3];
-        let mut moment = [0.0; 3];
-        for (d, fd) in f.iter().enumerate() {
-            let (translation, axis) = kind(d);
-            if translation {
-                force[axis] += fd;
-                let mut unit = [0.0; 3];
-                unit[axis] = *fd;
-                let m = crate::wagon::joint::cross(cog_of(&p, d), unit);
-                for k in 0..3 {
-                    moment[k] += m[k];
+        motions in proptest::collection::vec((state(1e-2), state(0.2)), 1..40),
+    ) {
+        // Without external loads and with coincident frames, the element forces on all
+        // translations sum to zero per axis, and their moments about the car body's origin
+        // (body moments plus CoG × force) sum to zero: every element is reciprocal and acts at
+        // one point of both bodies.
+        let p = WagonParams::loaded();
+        let mut s = ElementState::default();
+        for (step, (q, v)) in motions.iter().enumerate() {
+            let (f, next) = element_forces(&p, q, v, &FrameOffsets::ZERO, &s);
+            s = next;
+            let scale = f.iter().fold(0.0, |m: f64, x| m.max(libm::fabs(*x)));
+            let mut force = [0.0; 3];
+            let mut moment = [0.0; 3];
+            for (d, fd) in f.iter().enumerate() {
+                let (translation, axis) = kind(d);
+                if translation {
+                    force[axis] += fd;
+                    let mut unit = [0.0; 3];
+                    unit[axis] = *fd;
+                    let m = crate::wagon::joint::cross(cog_of(&p, d), unit);
+                    for k in 0..3 {
+                        moment[k] += m[k];
+                    }
+                } else {
+                    moment[axis] += fd;
                 }
-            } else {
-                moment[axis] += fd;
+            }
+            for k in 0..3 {
+                prop_assert!(
+                    libm::fabs(force[k]) <= 1e-9 * scale,
+                    "step {step}: F{k} = {}",
+                    force[k]
+                );
+                prop_assert!(
+                    libm::fabs(moment[k]) <= 1e-9 * scale * 10.0,
+                    "step {step}: M{k} = {}",
+                    moment[k]
+                );
             }
         }
-        for k in 0..3 {
-            assert!(
-                libm::fabs(force[k]) <= 1e-9 * scale,
-                "seed {seed}: F{k} = {}",
-                force[k]
-            );
-            assert!(
-                libm::fabs(moment[k]) <= 1e-9 * scale * 10.0,
-                "seed {seed}: M{k} = {}",
-                moment[k]
-            );
-        }
     }
 }
 
-#[test]
-fn conservative_elements_store_the_work_done_on_them() {
-    // Virtual work: along any closed path the work of the element forces is zero while
-    // every element is conservative (damping off, friction sticking, contacts closed):
-    // power = −dE/dt with E a function of q alone. The forces are linear in q there, so the
-    // trapezoid rule on the polygon is exact: Σ ½(F_k + F_{k+1})·Δq telescopes to
-    // −[½qᵀKq] around the loop.
-    let p = undamped();
-    // ±5 µm / µrad: the bowl points' relative motion (levers up to 5 m) stays well inside
-    // their 0.32 mm pre-sliding range, and every contact stays closed.
-    let a = state(7, 1e-5);
-    let b = state(8, 1e-5);
-    let zero = [0.0; WAGON_DOF];
-    let n = 400;
-    let path = |k: usize| -> [f64; WAGON_DOF] {
-        let t = 2.0 * core::f64::consts::PI * k as f64 / n as f64;
-        let (s, c) = (libm::sin(t), libm::cos(t));
-        core::array::from_fn(|i| a[i] * s + b[i] * (1.0 - c))
-    };
-    let mut state_ = ElementState::default();
-    let mut q_prev = path(0);
-    let (mut f_prev, s0) = element_forces(&p, &q_prev, &zero, &FrameOffsets::ZERO, &state_);
-    state_ = s0;
-    let mut work = 0.0;
-    let mut scale = 0.0;
-    for k in 1..=n {
-        let q = path(k);
-        let (f, s) = element_forces(&p, &q, &zero, &FrameOffsets::ZERO, &state_);
-        // Sticking throughout: the wedge and bowl sliders never move (the side bearers'
-        // caps are frictionless by default and follow freely).
-        assert_eq!(s.wedges, ElementState::default().wedges, "step {k}");
-        assert_eq!(
-            s.centre_bowls,
-            ElementState::default().centre_bowls,
-            "step {k}"
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(8))]
+
+    #[test]
+    fn conservative_elements_store_the_work_done_on_them(
+        // ±5 µm / µrad: the bowl points' relative motion (levers up to 5 m) stays well inside
+        // their 0.32 mm pre-sliding range, and every contact stays closed.
+        a in state(1e-5),
+        b in state(1e-5),
+    ) {
+        // Virtual work: along any closed path the work of the element forces is zero while
+        // every element is conservative (damping off, friction sticking, contacts closed):
+        // power = −dE/dt with E a function of q alone. The forces are linear in q there, so the
+        // trapezoid rule on the polygon is exact: Σ ½(F_k + F_{k+1})·Δq telescopes to
+        // −[½qᵀKq] around the loop.
+        let p = undamped();
+        let zero = [0.0; WAGON_DOF];
+        let n = 400;
+        let path = |k: usize| -> [f64; WAGON_DOF] {
+            let t = 2.0 * core::f64::consts::PI * k as f64 / n as f64;
+            let (s, c) = (libm::sin(t), libm::cos(t));
+            core::array::from_fn(|i| a[i] * s + b[i] * (1.0 - c))
+        };
+        let mut state_ = ElementState::default();
+        let mut q_prev = path(0);
+        let (mut f_prev, s0) = element_forces(&p, &q_prev, &zero, &FrameOffsets::ZERO, &state_);
+        state_ = s0;
+        let mut work = 0.0;
+        let mut scale = 0.0;
+        for k in 1..=n {
+            let q = path(k);
+            let (f, s) = element_forces(&p, &q, &zero, &FrameOffsets::ZERO, &state_);
+            // Sticking throughout: the wedge and bowl sliders never move (the side bearers'
+            // caps are frictionless by default and follow freely).
+            prop_assert_eq!(s.wedges, ElementState::default().wedges, "step {k}");
+            prop_assert_eq!(
+                s.centre_bowls,
+                ElementState::default().centre_bowls,
+                "step {k}"
+            );
+            state_ = s;
+            for i in 0..WAGON_DOF {
+                let dw = 0.5 * (f[i] + f_prev[i]) * (q[i] - q_prev[i]);
+                work += dw;
+                scale += libm::fabs(dw);
+            }
+            f_prev = f;
+            q_prev = q;
+        }
+        prop_assert!(
+            libm::fabs(work) < 1e-9 * scale,
+            "loop work {work} J of {scale} J"
         );
-        state_ = s;
-        for i in 0..WAGON_DOF {
-            let dw = 0.5 * (f[i] + f_prev[i]) * (q[i] - q_prev[i]);
-            work += dw;
-            scale += libm::fabs(dw);
-        }
-        f_prev = f;
-        q_prev = q;
+        prop_assert!(scale > 1.0, "the path loads the elements: {scale} J");
     }
-    assert!(
-        libm::fabs(work) < 1e-9 * scale,
-        "loop work {work} J of {scale} J"
-    );
-    assert!(scale > 1.0, "the path loads the elements: {scale} J");
 }
 
-#[test]
-fn damping_only_dissipates() {
-    let p = WagonParams::loaded();
-    let q = state(3, 1e-4);
-    for seed in 0..10 {
-        let v = state(50 + seed, 0.5);
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn damping_only_dissipates(q in state(1e-4), v in state(0.5)) {
+        let p = WagonParams::loaded();
         let (f_v, _) = element_forces(&p, &q, &v, &FrameOffsets::ZERO, &ElementState::default());
         let (f_0, _) = element_forces(
             &p,
@@ -179,7 +190,7 @@ fn damping_only_dissipates() {
             &ElementState::default(),
         );
         let power: f64 = (0..WAGON_DOF).map(|i| (f_v[i] - f_0[i]) * v[i]).sum();
-        assert!(power < 0.0, "seed {seed}: {power} W");
+        prop_assert!(power < 0.0, "{power} W");
     }
 }
 
@@ -241,39 +252,41 @@ fn nominal_loads_are_the_preloads() {
     }
 }
 
-#[test]
-fn mirrored_state_gives_mirrored_forces() {
-    // Reflection y → −y on straight track: lateral, roll and yaw flip, left and right swap.
-    let p = WagonParams::loaded();
-    let q = state(11, 2e-3);
-    let v = state(12, 0.1);
-    let mirror = |x: &[f64; WAGON_DOF]| -> [f64; WAGON_DOF] {
-        let mut m = [0.0; WAGON_DOF];
-        for d in DofIndex::all() {
-            let i = d.get();
-            let (target, sign) = mirror_dof(i);
-            m[target] = sign * x[i];
-        }
-        m
-    };
-    let (f, _) = element_forces(&p, &q, &v, &FrameOffsets::ZERO, &ElementState::default());
-    let (fm, _) = element_forces(
-        &p,
-        &mirror(&q),
-        &mirror(&v),
-        &FrameOffsets::ZERO,
-        &ElementState::default(),
-    );
-    let f_mirrored = mirror(&f);
-    let scale = f.iter().fold(0.0, |m: f64, x| m.max(libm::fabs(*x)));
-    for i in 0..WAGON_DOF {
-        assert!(
-            libm::fabs(fm[i] - f_mirrored[i]) < 1e-9 * scale,
-            "{}: {} vs {}",
-            dof::DOF_NAMES[i],
-            fm[i],
-            f_mirrored[i]
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn mirrored_state_gives_mirrored_forces(q in state(2e-3), v in state(0.1)) {
+        // Reflection y → −y on straight track: lateral, roll and yaw flip, left and right swap.
+        let p = WagonParams::loaded();
+        let mirror = |x: &[f64; WAGON_DOF]| -> [f64; WAGON_DOF] {
+            let mut m = [0.0; WAGON_DOF];
+            for d in DofIndex::all() {
+                let i = d.get();
+                let (target, sign) = mirror_dof(i);
+                m[target] = sign * x[i];
+            }
+            m
+        };
+        let (f, _) = element_forces(&p, &q, &v, &FrameOffsets::ZERO, &ElementState::default());
+        let (fm, _) = element_forces(
+            &p,
+            &mirror(&q),
+            &mirror(&v),
+            &FrameOffsets::ZERO,
+            &ElementState::default(),
         );
+        let f_mirrored = mirror(&f);
+        let scale = f.iter().fold(0.0, |m: f64, x| m.max(libm::fabs(*x)));
+        for i in 0..WAGON_DOF {
+            prop_assert!(
+                libm::fabs(fm[i] - f_mirrored[i]) < 1e-9 * scale,
+                "{}: {} vs {}",
+                dof::DOF_NAMES[i],
+                fm[i],
+                f_mirrored[i]
+            );
+        }
     }
 }
 
@@ -334,71 +347,83 @@ fn car_body_centred_on_the_chord_sits_on_its_bowls_on_the_arc() {
 
 // ----- stored energy (energy.rs) ---------------------------------------------------
 
-/// The energy is the forces' potential: at rest (no damping force) with every friction
-/// contact sticking, −∂E/∂q by central differences equals the element forces on all 78
-/// DOFs, on straight track and on the paper's arc (frames offset and turned), with the
-/// sliders off their relaxed positions. Tolerance 1e-9 of the largest force (≈ 5e5 N):
-/// the differences' rounding is ~1e-16 × 100 J / 2e-7 m ≈ 5e-8 N, and the weakest
-/// spring's share at these amplitudes, an adapter's roll (55 kN m/rad × 0.1 mrad =
-/// 5.5 N m), is still four orders above it: a 10 % error there fails.
-#[test]
-fn minus_the_gradient_is_the_element_force() {
-    let p = WagonParams::loaded();
-    let alignment = Alignment::new(CurveParams::paper_240m()).expect("alignment");
-    let arc = wagon_frames(&alignment, &p.geometry, 150.0, 13.9);
-    // On the arc the car body sits on its bowls shifted a versine inward
-    // (`car_body_centred_on_the_chord_sits_on_its_bowls_on_the_arc`).
-    let mut on_arc = [0.0; WAGON_DOF];
-    let (a, r) = (p.geometry.bogie_half_distance_m, 240.0);
-    let e = r * (1.0 - libm::cos(a / r));
-    let phi = arc.bodies.car_body.roll_rad;
-    on_arc[dof::carbody(Axis::Y).get()] = e * libm::cos(phi);
-    on_arc[dof::carbody(Axis::Z).get()] = -e * libm::sin(phi);
-    let zero = [0.0; WAGON_DOF];
-    for (seed, frames, base) in [(1, FrameOffsets::ZERO, zero), (2, arc.offsets, on_arc)] {
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(8))]
+
+    /// The energy is the forces' potential: at rest (no damping force) with every friction
+    /// contact sticking, −∂E/∂q by central differences equals the element forces on all 78
+    /// DOFs, on straight track and on the paper's arc (frames offset and turned), with the
+    /// sliders off their relaxed positions. Tolerance 1e-9 of the largest force (≈ 5e5 N):
+    /// the differences' rounding is ~1e-16 × 100 J / 2e-7 m ≈ 5e-8 N, and the weakest
+    /// spring's share at these amplitudes, an adapter's roll (55 kN m/rad × 0.1 mrad =
+    /// 5.5 N m), is still four orders above it: a 10 % error there fails.
+    #[test]
+    fn minus_the_gradient_is_the_element_force(
         // 0.1 mm and 0.1 mrad: inside every slider's pre-sliding range (≥ 0.2 mm).
-        let mut q = state(seed, 1e-4);
-        for (x, b) in q.iter_mut().zip(base) {
-            *x += b;
-        }
-        // Sliders off their relaxed positions by up to 30 µm; the bowl points' relative
-        // to where the points are (the arc's frames move them by a millimetre).
-        let offsets = state(seed + 10, 6e-5);
-        let mut state = ElementState::default();
-        for (k, w) in state.wedges.iter_mut().enumerate() {
-            w.column.slider_m = [offsets[2 * k], offsets[2 * k + 1]];
-        }
-        for b in BolsterId::ALL {
-            let (d, _) =
-                bowl_joint(&p, b).relative(&frames.car_body_on_bolster[b.index()], &q, &zero);
-            let points = p.centre_bowl.points_m();
-            for (i, slider) in state.centre_bowls[b.index()].points.iter_mut().enumerate() {
-                let u = d.point_m(points[i]);
-                let k = 16 + 8 * b.index() + 2 * i;
-                slider.slider_m = [u[0] + offsets[k], u[1] + offsets[k + 1]];
+        q_straight in state(1e-4),
+        q_arc in state(1e-4),
+        // Sliders off their relaxed positions by up to 30 µm.
+        offsets_straight in state(6e-5),
+        offsets_arc in state(6e-5),
+    ) {
+        let p = WagonParams::loaded();
+        let alignment = Alignment::new(CurveParams::paper_240m()).expect("alignment");
+        let arc = wagon_frames(&alignment, &p.geometry, 150.0, 13.9);
+        // On the arc the car body sits on its bowls shifted a versine inward
+        // (`car_body_centred_on_the_chord_sits_on_its_bowls_on_the_arc`).
+        let mut on_arc = [0.0; WAGON_DOF];
+        let (a, r) = (p.geometry.bogie_half_distance_m, 240.0);
+        let e = r * (1.0 - libm::cos(a / r));
+        let phi = arc.bodies.car_body.roll_rad;
+        on_arc[dof::carbody(Axis::Y).get()] = e * libm::cos(phi);
+        on_arc[dof::carbody(Axis::Z).get()] = -e * libm::sin(phi);
+        let zero = [0.0; WAGON_DOF];
+        let cases = [
+            ("straight", FrameOffsets::ZERO, zero, q_straight, offsets_straight),
+            ("arc", arc.offsets, on_arc, q_arc, offsets_arc),
+        ];
+        for (track, frames, base, mut q, offsets) in cases {
+            for (x, b) in q.iter_mut().zip(base) {
+                *x += b;
             }
-        }
-        let (f, after) = element_forces(&p, &q, &zero, &frames, &state);
-        // (The side bearers' caps, frictionless by default, follow any motion.)
-        assert_eq!(
-            (after.wedges, after.centre_bowls),
-            (state.wedges, state.centre_bowls),
-            "seed {seed}: a contact slid; the test needs sticking"
-        );
-        let scale = f.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-        let h = 1e-7;
-        for k in 0..WAGON_DOF {
-            let (mut plus, mut minus) = (q, q);
-            plus[k] += h;
-            minus[k] -= h;
-            let de = element_energy_j(&p, &plus, &frames, &state)
-                - element_energy_j(&p, &minus, &frames, &state);
-            let gradient_force = -de / (2.0 * h);
-            assert!(
-                (gradient_force - f[k]).abs() < 1e-9 * scale,
-                "seed {seed}, DOF {k}: −∂E/∂q = {gradient_force} vs force {}",
-                f[k]
+            // The bowl points' sliders relative to where the points are (the arc's frames
+            // move them by a millimetre).
+            let mut state = ElementState::default();
+            for (k, w) in state.wedges.iter_mut().enumerate() {
+                w.column.slider_m = [offsets[2 * k], offsets[2 * k + 1]];
+            }
+            for b in BolsterId::ALL {
+                let (d, _) =
+                    bowl_joint(&p, b).relative(&frames.car_body_on_bolster[b.index()], &q, &zero);
+                let points = p.centre_bowl.points_m();
+                for (i, slider) in state.centre_bowls[b.index()].points.iter_mut().enumerate() {
+                    let u = d.point_m(points[i]);
+                    let k = 16 + 8 * b.index() + 2 * i;
+                    slider.slider_m = [u[0] + offsets[k], u[1] + offsets[k + 1]];
+                }
+            }
+            let (f, after) = element_forces(&p, &q, &zero, &frames, &state);
+            // (The side bearers' caps, frictionless by default, follow any motion.)
+            prop_assert_eq!(
+                (after.wedges, after.centre_bowls),
+                (state.wedges, state.centre_bowls),
+                "{track}: a contact slid; the test needs sticking"
             );
+            let scale = f.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+            let h = 1e-7;
+            for k in 0..WAGON_DOF {
+                let (mut plus, mut minus) = (q, q);
+                plus[k] += h;
+                minus[k] -= h;
+                let de = element_energy_j(&p, &plus, &frames, &state)
+                    - element_energy_j(&p, &minus, &frames, &state);
+                let gradient_force = -de / (2.0 * h);
+                prop_assert!(
+                    (gradient_force - f[k]).abs() < 1e-9 * scale,
+                    "{track}, DOF {k}: −∂E/∂q = {gradient_force} vs force {}",
+                    f[k]
+                );
+            }
         }
     }
 }

@@ -319,16 +319,7 @@ mod tests {
     use super::*;
     use core::f64::consts::PI;
 
-    /// Deterministic xorshift64* numbers in [0, 1), so the property tests need no crate.
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
+    use proptest::prelude::*;
 
     const K: f64 = 1.0e6;
     fn params() -> Params {
@@ -353,26 +344,73 @@ mod tests {
         assert_eq!(s, PlanarState::default());
     }
 
-    #[test]
-    fn force_never_exceeds_mu_n() {
-        let p = params();
-        let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
-        let mut s1 = State::default();
-        let mut s2 = PlanarState::default();
-        for _ in 0..20_000 {
-            let n = if rng.next() < 0.05 {
-                0.0
-            } else {
-                5000.0 * rng.next()
-            };
-            let x = 4e-3 * (rng.next() - 0.5);
-            let y = [4e-3 * (rng.next() - 0.5), 4e-3 * (rng.next() - 0.5)];
-            let (f, s) = p.force(&s1, x, 0.0, n);
-            assert!(f.abs() <= p.mu * n * (1.0 + 1e-12), "{f} > μ·{n}");
-            s1 = s;
-            let (f, s) = p.force_planar(&s2, y, [0.0; 2], n);
-            assert!(libm::hypot(f[0], f[1]) <= p.mu * n * (1.0 + 1e-12));
-            s2 = s;
+    /// A normal force: mostly in 0 … `max_n` N, sometimes exactly 0 (contact lost).
+    fn normal(max_n: f64) -> impl Strategy<Value = f64> {
+        prop_oneof![1 => Just(0.0), 19 => 0.0..max_n]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(200))]
+
+        /// Over sequences of motions (state carried from one to the next) and normal forces
+        /// with contact loss, the force never exceeds μN, in one and in two dimensions.
+        #[test]
+        fn force_never_exceeds_mu_n(
+            steps in proptest::collection::vec(
+                (normal(5000.0), -2e-3..2e-3_f64, -2e-3..2e-3_f64, -2e-3..2e-3_f64),
+                1..100,
+            ),
+        ) {
+            let p = params();
+            let mut s1 = State::default();
+            let mut s2 = PlanarState::default();
+            for (n, x, y0, y1) in steps {
+                let (f, s) = p.force(&s1, x, 0.0, n);
+                prop_assert!(f.abs() <= p.mu * n * (1.0 + 1e-12), "{f} > μ·{n}");
+                s1 = s;
+                let (f, s) = p.force_planar(&s2, [y0, y1], [0.0; 2], n);
+                prop_assert!(libm::hypot(f[0], f[1]) <= p.mu * n * (1.0 + 1e-12));
+                s2 = s;
+            }
+        }
+
+        /// Work done on the element over a step, with the end-of-step force (the discrete
+        /// rule the return map is consistent with), is never less than the change of the
+        /// stored energy ½k|x − s|², for random motion, random normal force and contact loss.
+        #[test]
+        fn never_gains_energy_at_any_step(
+            steps in proptest::collection::vec(
+                (normal(4000.0), -5e-4..5e-4_f64, -5e-4..5e-4_f64, -5e-4..5e-4_f64),
+                1..100,
+            ),
+        ) {
+            let p = params();
+            let mut s1 = State::default();
+            let mut s2 = PlanarState::default();
+            let (mut x1, mut x2) = (0.0, [0.0; 2]);
+            for (n, dx1, dx2a, dx2b) in steps {
+                let nx1 = x1 + dx1;
+                let (f, s) = p.force(&s1, nx1, 0.0, n);
+                let work_in = -f * (nx1 - x1);
+                let e0 = 0.5 * K * s1.deflection_m(x1).powi(2);
+                let e1 = 0.5 * K * s.deflection_m(nx1).powi(2);
+                prop_assert!(work_in - (e1 - e0) >= -1e-12 * (e0 + e1 + 1e-9));
+                // The slider moves only along the force: dissipation ≥ 0 (to rounding, 1e-12 J).
+                prop_assert!(-f * (s.slider_m - s1.slider_m) >= -1e-12);
+                s1 = s;
+                x1 = nx1;
+
+                let nx2 = [x2[0] + dx2a, x2[1] + dx2b];
+                let (f, s) = p.force_planar(&s2, nx2, [0.0; 2], n);
+                let work_in = -(f[0] * (nx2[0] - x2[0]) + f[1] * (nx2[1] - x2[1]));
+                let d0 = s2.deflection_m(x2);
+                let d1 = s.deflection_m(nx2);
+                let e0 = 0.5 * K * (d0[0] * d0[0] + d0[1] * d0[1]);
+                let e1 = 0.5 * K * (d1[0] * d1[0] + d1[1] * d1[1]);
+                prop_assert!(work_in - (e1 - e0) >= -1e-12 * (e0 + e1 + 1e-9));
+                s2 = s;
+                x2 = nx2;
+            }
         }
     }
 
@@ -429,49 +467,6 @@ mod tests {
             }
         }
         assert!((area2 - area).abs() < 1e-9 * expected, "{area2} vs {area}");
-    }
-
-    #[test]
-    fn never_gains_energy_at_any_step() {
-        // Work done on the element over a step, with the end-of-step force (the discrete
-        // rule the return map is consistent with), is never less than the change of the
-        // stored energy ½k|x − s|², for random motion, random normal force and contact loss.
-        let p = params();
-        let mut rng = Rng(42);
-        let mut s1 = State::default();
-        let mut s2 = PlanarState::default();
-        let (mut x1, mut x2) = (0.0, [0.0; 2]);
-        for _ in 0..20_000 {
-            let n = if rng.next() < 0.03 {
-                0.0
-            } else {
-                4000.0 * rng.next()
-            };
-            let nx1 = x1 + 1e-3 * (rng.next() - 0.5);
-            let (f, s) = p.force(&s1, nx1, 0.0, n);
-            let work_in = -f * (nx1 - x1);
-            let e0 = 0.5 * K * s1.deflection_m(x1).powi(2);
-            let e1 = 0.5 * K * s.deflection_m(nx1).powi(2);
-            assert!(work_in - (e1 - e0) >= -1e-12 * (e0 + e1 + 1e-9));
-            // The slider moves only along the force: dissipation ≥ 0 (to rounding, 1e-12 J).
-            assert!(-f * (s.slider_m - s1.slider_m) >= -1e-12);
-            s1 = s;
-            x1 = nx1;
-
-            let nx2 = [
-                x2[0] + 1e-3 * (rng.next() - 0.5),
-                x2[1] + 1e-3 * (rng.next() - 0.5),
-            ];
-            let (f, s) = p.force_planar(&s2, nx2, [0.0; 2], n);
-            let work_in = -(f[0] * (nx2[0] - x2[0]) + f[1] * (nx2[1] - x2[1]));
-            let d0 = s2.deflection_m(x2);
-            let d1 = s.deflection_m(nx2);
-            let e0 = 0.5 * K * (d0[0] * d0[0] + d0[1] * d0[1]);
-            let e1 = 0.5 * K * (d1[0] * d1[0] + d1[1] * d1[1]);
-            assert!(work_in - (e1 - e0) >= -1e-12 * (e0 + e1 + 1e-9));
-            s2 = s;
-            x2 = nx2;
-        }
     }
 
     #[test]

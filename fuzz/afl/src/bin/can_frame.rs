@@ -1,0 +1,8 @@
+//! AFL++ driver of `railslip_fuzz::can_frame`.
+
+fn main() {
+    // NOTE: before `fuzz!`, which starts the fork server: every child inherits the
+    // tables, plant or base scenario instead of building them (seconds) itself.
+    railslip_fuzz::warm_up("can_frame");
+    afl::fuzz!(|data: &[u8]| railslip_fuzz::can_frame(data));
+}
