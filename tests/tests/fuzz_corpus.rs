@@ -104,7 +104,7 @@ fn input(name: &'static str) -> impl Strategy<Value = Vec<u8>> {
             b
         });
     prop_oneof![
-        proptest::collection::vec(any::<u8>(), 0..256),
+        1 => proptest::collection::vec(any::<u8>(), 0..256),
         3 => mutated,
     ]
 }

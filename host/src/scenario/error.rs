@@ -37,6 +37,10 @@ impl ScenarioError {
     }
 }
 
+/// Characters of a key an error quotes: every real key (the longest `model.<path>` is
+/// under 60) whole, a key of any length a user wrote cut.
+const KEY_CHARS: usize = 80;
+
 impl fmt::Display for ScenarioError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}", self.origin)?;
@@ -44,7 +48,9 @@ impl fmt::Display for ScenarioError {
             write!(f, ":{line}")?;
         }
         if let Some(key) = &self.key {
-            write!(f, ": key `{key}`")?;
+            // NOTE: the key as the user wrote it, which may be any text: cut, as every
+            // quoted input is, but longer than any key the model has.
+            write!(f, ": key `{}`", crate::show::excerpt_to(key, KEY_CHARS))?;
         }
         write!(f, ": {}", self.message)
     }

@@ -41,7 +41,7 @@ use self::spec::{KEYS, Spec, Value};
 use crate::HostError;
 use crate::contact_table::{self, Profile, TableOptions};
 use crate::plant::{self, Plant};
-use crate::show::num;
+use crate::show::{excerpt, num};
 
 /// A scenario, resolved and checked.
 #[derive(Debug, Clone)]
@@ -88,7 +88,10 @@ impl Scenario {
             let what = if looks_like_file {
                 format!("no such scenario file `{name_or_file}`")
             } else {
-                format!("unknown scenario `{name_or_file}`{hint}; `railslip scenarios` lists them")
+                format!(
+                    "unknown scenario `{}`{hint}; `railslip scenarios` lists them",
+                    excerpt(name_or_file)
+                )
             };
             return Err(ScenarioError::whole(name_or_file, what).into());
         }
@@ -226,7 +229,7 @@ impl Scenario {
     /// An unknown key (with the nearest), a wrong type or an out-of-range value; the
     /// error's origin is `--param KEY=VALUE`.
     pub fn with(&self, key: &str, value: &str) -> Result<Self, ScenarioError> {
-        let origin = format!("--param {key}={value}");
+        let origin = format!("--param {}={}", excerpt(key), excerpt(value));
         let number = value.trim().parse::<f64>().ok();
         let mut spec = self.spec.clone();
         let mut overrides = self.overrides.clone();

@@ -86,7 +86,10 @@ fn set(tree: &mut Value, o: &Override) -> Result<(), OverrideError> {
         };
         let hint = super::error::did_you_mean(part, map.keys().map(String::as_str));
         let at = if walked.is_empty() { "model" } else { &walked };
-        let unknown = format!("unknown key `{part}` in `{at}`{hint}");
+        let unknown = format!(
+            "unknown key `{}` in `{at}`{hint}",
+            crate::show::excerpt(part)
+        );
         if !walked.is_empty() {
             walked.push('.');
         }

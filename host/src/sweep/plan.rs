@@ -3,6 +3,7 @@
 
 use crate::run::RunPlan;
 use crate::scenario::Scenario;
+use crate::show::excerpt;
 use crate::{HostError, limits};
 
 /// The pseudo-key that sweeps the base scenario itself.
@@ -26,11 +27,14 @@ impl Param {
     pub fn parse(arg: &str) -> Result<Self, HostError> {
         let (key, values) = arg
             .split_once('=')
-            .ok_or_else(|| HostError::Usage(format!("--param `{arg}`: expected KEY=V1,V2,…")))?;
+            .ok_or_else(|| {
+                HostError::Usage(format!("--param `{}`: expected KEY=V1,V2,…", excerpt(arg)))
+            })?;
         let values: Vec<String> = values.split(',').map(|v| v.trim().to_string()).collect();
         if key.trim().is_empty() || values.iter().any(String::is_empty) {
             return Err(HostError::Usage(format!(
-                "--param `{arg}`: empty key or value"
+                "--param `{}`: empty key or value",
+                excerpt(arg)
             )));
         }
         Ok(Self {
@@ -60,7 +64,10 @@ pub struct Case {
 pub fn cases(base: &Scenario, params: &[Param]) -> Result<Vec<Case>, HostError> {
     for (i, p) in params.iter().enumerate() {
         if params[..i].iter().any(|q| q.key == p.key) {
-            return Err(HostError::Usage(format!("--param {} given twice", p.key)));
+            return Err(HostError::Usage(format!(
+                "--param {} given twice",
+                excerpt(&p.key)
+            )));
         }
     }
     let counts: Vec<String> = params.iter().map(|p| p.values.len().to_string()).collect();
@@ -153,6 +160,30 @@ mod tests {
         assert!(e.to_string().contains("radius_m"), "{e}");
         let e = cases(&base, &[Param::parse("radius_m=-1").unwrap()]).unwrap_err();
         assert!(e.to_string().contains("out of range"), "{e}");
+    }
+
+    /// Regression (fuzz corpus `sweep_params`): a key of hundreds of characters was
+    /// quoted whole, in the origin and the key, making a refusal of any length.
+    #[test]
+    fn long_keys_and_values_are_quoted_cut() {
+        let base = Scenario::resolve("paper-240m").unwrap();
+        let long = "A".repeat(300);
+        for arg in [
+            format!("{long}=1"),
+            format!("speed_kmh={long}"),
+            format!("direction={long}"),
+            format!("model.{long}=1"),
+            format!("model.wagon.{long}=1"),
+            format!("scenario={long}"),
+            long.clone(),
+        ] {
+            let e = match Param::parse(&arg) {
+                Ok(p) => cases(&base, &[p]).unwrap_err(),
+                Err(e) => e,
+            }
+            .to_string();
+            assert!(e.chars().count() < 250 && !e.contains('\n'), "{e}");
+        }
     }
 
     #[test]

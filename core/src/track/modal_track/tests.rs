@@ -5,7 +5,9 @@ use proptest::prelude::*;
 
 use super::*;
 use crate::track::support::SupportLayer;
-use crate::track::{PointLoad, RailContactPoint, RailSection, TrackParams, WindowParams};
+use crate::track::{
+    FIELDS, PointLoad, RAILS, RailContactPoint, RailSection, TrackParams, WindowParams,
+};
 
 type Small = ModalTrack<32, 15>;
 

@@ -152,11 +152,12 @@ proptest! {
             let (f, s) = element_forces(&p, &q, &zero, &FrameOffsets::ZERO, &state_);
             // Sticking throughout: the wedge and bowl sliders never move (the side bearers'
             // caps are frictionless by default and follow freely).
-            prop_assert_eq!(s.wedges, ElementState::default().wedges, "step {k}");
+            prop_assert_eq!(s.wedges, ElementState::default().wedges, "step {}", k);
             prop_assert_eq!(
                 s.centre_bowls,
                 ElementState::default().centre_bowls,
-                "step {k}"
+                "step {}",
+                k
             );
             state_ = s;
             for i in 0..WAGON_DOF {
@@ -407,7 +408,8 @@ proptest! {
             prop_assert_eq!(
                 (after.wedges, after.centre_bowls),
                 (state.wedges, state.centre_bowls),
-                "{track}: a contact slid; the test needs sticking"
+                "{}: a contact slid; the test needs sticking",
+                track
             );
             let scale = f.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
             let h = 1e-7;
