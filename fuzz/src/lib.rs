@@ -87,9 +87,7 @@ pub fn can_frame(data: &[u8]) {
         },
     };
     let format = if form & 4 != 0 {
-        Format::Fd {
-            brs: form & 8 != 0,
-        }
+        Format::Fd { brs: form & 8 != 0 }
     } else {
         Format::Classic
     };
@@ -287,7 +285,10 @@ pub fn snapshot(data: &[u8]) {
         }
         2 => {
             let (_, plant) = reference();
-            let hash = plant.lock().unwrap_or_else(|e| e.into_inner()).config_hash();
+            let hash = plant
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .config_hash();
             let mut head = [0_u8; HEADER_LEN];
             head[..4].copy_from_slice(&MAGIC);
             head[4..6].copy_from_slice(&FORMAT_VERSION.to_le_bytes());
@@ -313,7 +314,9 @@ fn restore(core: &[u8]) {
         Ok(()) => {
             // NOTE: a restored state is one `step()` relies on; it may fault, never panic.
             let _ = plant.step();
-            plant.restore(good).expect("the reference snapshot restores");
+            plant
+                .restore(good)
+                .expect("the reference snapshot restores");
         }
         Err(e) => one_line(&e.to_string()),
     }

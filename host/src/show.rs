@@ -18,7 +18,8 @@ pub fn num(x: f64) -> String {
 }
 
 /// `text` as a message quotes it: control characters escaped, cut to [`EXCERPT_CHARS`]
-/// characters with `…` when longer.
+/// characters of output (escapes count as the characters they print) with `…` when
+/// longer.
 pub fn excerpt(text: &str) -> String {
     excerpt_to(text, EXCERPT_CHARS)
 }
@@ -26,16 +27,21 @@ pub fn excerpt(text: &str) -> String {
 /// [`excerpt`] with room for `max_chars` characters.
 pub fn excerpt_to(text: &str, max_chars: usize) -> String {
     let mut out = String::new();
-    for (i, c) in text.chars().enumerate() {
-        if i == max_chars {
+    let mut printed = 0;
+    for c in text.chars() {
+        // NOTE: by what is printed, not by input characters: a control character prints
+        // as an escape of up to 10 characters (`\u{10ffff}`).
+        let escaped: Vec<char> = if c.is_control() {
+            c.escape_default().collect()
+        } else {
+            vec![c]
+        };
+        if printed + escaped.len() > max_chars {
             out.push('…');
             break;
         }
-        if c.is_control() {
-            out.extend(c.escape_default());
-        } else {
-            out.push(c);
-        }
+        printed += escaped.len();
+        out.extend(escaped);
     }
     out
 }
@@ -52,6 +58,9 @@ mod tests {
         assert_eq!(e.chars().count(), EXCERPT_CHARS + 1);
         assert!(e.ends_with('…'));
         assert_eq!(excerpt("a\nb\0"), "a\\nb\\u{0}");
+        // Regression (fuzz_corpus, sweep_params): 40 escape characters printed 320.
+        let escapes = excerpt(&"\u{1b}".repeat(100));
+        assert!(escapes.chars().count() <= EXCERPT_CHARS + 1, "{escapes}");
         assert_eq!(num(1e300), "1e300");
     }
 }

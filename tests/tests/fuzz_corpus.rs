@@ -89,7 +89,11 @@ fn input(name: &'static str) -> impl Strategy<Value = Vec<u8>> {
         })
         .unwrap_or_default();
     let mutated = (
-        prop::sample::select(if seeds.is_empty() { vec![vec![]] } else { seeds }),
+        prop::sample::select(if seeds.is_empty() {
+            vec![vec![]]
+        } else {
+            seeds
+        }),
         proptest::collection::vec((any::<prop::sample::Index>(), any::<u8>(), 0_u8..3), 0..6),
     )
         .prop_map(|(mut b, edits)| {

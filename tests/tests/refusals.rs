@@ -172,7 +172,10 @@ fn command_lines_clap_refuses_get_one_line_naming_the_flag() {
             &["run", "paper-240m", "--output-hz", "fast", "--out", o][..],
             &["--output-hz", "fast"][..],
         ),
-        (&["run", "paper-240m", "--no-such-flag"][..], &["--no-such-flag"][..]),
+        (
+            &["run", "paper-240m", "--no-such-flag"][..],
+            &["--no-such-flag"][..],
+        ),
         (&["run", "paper-240m"][..], &["--out"][..]),
         (&["sweep", "--jobs", "x"][..], &["--jobs", "x"][..]),
         (&["no-such-command"][..], &["no-such-command"][..]),

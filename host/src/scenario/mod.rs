@@ -378,10 +378,12 @@ impl Scenario {
             .map_err(|e| self.error_at("wheel_profile", e.to_string()))?;
         let rail = Profile::rail(&self.spec.rail_profile)
             .map_err(|e| self.error_at("rail_profile", e.to_string()))?;
-        Ok(contact_table::build(&wheel, &rail, &TableOptions::default())
-            .map_err(|e| self.error_at("wheel_profile", e.to_string()))?
-            .to_core()
-            .map_err(|e| self.error_at("wheel_profile", format!("{e:?}")))?)
+        Ok(
+            contact_table::build(&wheel, &rail, &TableOptions::default())
+                .map_err(|e| self.error_at("wheel_profile", e.to_string()))?
+                .to_core()
+                .map_err(|e| self.error_at("wheel_profile", format!("{e:?}")))?,
+        )
     }
 
     /// Builds the simulation from the parameters on a contact table of the scenario's

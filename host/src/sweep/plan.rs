@@ -25,11 +25,9 @@ impl Param {
     ///
     /// [`HostError::Usage`] without `=`, with an empty key or an empty value.
     pub fn parse(arg: &str) -> Result<Self, HostError> {
-        let (key, values) = arg
-            .split_once('=')
-            .ok_or_else(|| {
-                HostError::Usage(format!("--param `{}`: expected KEY=V1,V2,…", excerpt(arg)))
-            })?;
+        let (key, values) = arg.split_once('=').ok_or_else(|| {
+            HostError::Usage(format!("--param `{}`: expected KEY=V1,V2,…", excerpt(arg)))
+        })?;
         let values: Vec<String> = values.split(',').map(|v| v.trim().to_string()).collect();
         if key.trim().is_empty() || values.iter().any(String::is_empty) {
             return Err(HostError::Usage(format!(

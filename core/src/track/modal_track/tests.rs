@@ -40,7 +40,9 @@ fn modal_from<const M: usize>(u: &[f64]) -> ModalVector<M> {
 /// A fixed smooth modal vector for tests that need some state but assert for any:
 /// entries 1e-3·sin(k·(i + 1))/n, distinct for each `k`.
 fn smooth<const M: usize>(k: f64) -> ModalVector<M> {
-    let u: Vec<f64> = (0..ENTRIES).map(|i| libm::sin(k * (i + 1) as f64)).collect();
+    let u: Vec<f64> = (0..ENTRIES)
+        .map(|i| libm::sin(k * (i + 1) as f64))
+        .collect();
     modal_from(&u)
 }
 
