@@ -7,12 +7,11 @@
 use core::fmt;
 
 use super::stability::ExplicitTerm;
-use crate::ParamError;
-use crate::Short;
 use crate::contact::table::TableError;
 use crate::track::TrackError;
 use crate::wagon::dof::{DofIndex, WheelId};
 use crate::wagon::statics::StaticsError;
+use crate::{ParamError, Short};
 
 /// Why a configuration was rejected by `Simulation::new`.
 #[derive(Debug, Clone, Copy, PartialEq)]

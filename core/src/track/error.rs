@@ -3,8 +3,7 @@
 
 use core::fmt;
 
-use crate::ParamError;
-use crate::Short;
+use crate::{ParamError, Short};
 
 /// Why a track configuration was rejected, or a contact could not be placed.
 #[derive(Debug, Clone, Copy, PartialEq)]

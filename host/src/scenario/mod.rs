@@ -93,7 +93,13 @@ impl Scenario {
                     excerpt(name_or_file)
                 )
             };
-            return Err(ScenarioError::whole(name_or_file, what).into());
+            // NOTE: a name is input text of any length (`--param scenario=…`): quoted cut.
+            let origin = if looks_like_file {
+                name_or_file.to_string()
+            } else {
+                excerpt(name_or_file)
+            };
+            return Err(ScenarioError::whole(&origin, what).into());
         }
         let text = std::fs::read_to_string(path).map_err(|e| {
             ScenarioError::whole(name_or_file, format!("cannot read the file: {e}"))
