@@ -41,7 +41,7 @@ use self::spec::{KEYS, Spec, Value};
 use crate::HostError;
 use crate::contact_table::{self, Profile, TableOptions};
 use crate::plant::{self, Plant};
-use crate::show::num;
+use crate::show::{excerpt, num};
 
 /// A scenario, resolved and checked.
 #[derive(Debug, Clone)]
@@ -88,9 +88,18 @@ impl Scenario {
             let what = if looks_like_file {
                 format!("no such scenario file `{name_or_file}`")
             } else {
-                format!("unknown scenario `{name_or_file}`{hint}; `railslip scenarios` lists them")
+                format!(
+                    "unknown scenario `{}`{hint}; `railslip scenarios` lists them",
+                    excerpt(name_or_file)
+                )
             };
-            return Err(ScenarioError::whole(name_or_file, what).into());
+            // NOTE: a name is input text of any length (`--param scenario=…`): quoted cut.
+            let origin = if looks_like_file {
+                name_or_file.to_string()
+            } else {
+                excerpt(name_or_file)
+            };
+            return Err(ScenarioError::whole(&origin, what).into());
         }
         let text = std::fs::read_to_string(path).map_err(|e| {
             ScenarioError::whole(name_or_file, format!("cannot read the file: {e}"))
@@ -226,7 +235,7 @@ impl Scenario {
     /// An unknown key (with the nearest), a wrong type or an out-of-range value; the
     /// error's origin is `--param KEY=VALUE`.
     pub fn with(&self, key: &str, value: &str) -> Result<Self, ScenarioError> {
-        let origin = format!("--param {key}={value}");
+        let origin = format!("--param {}={}", excerpt(key), excerpt(value));
         let number = value.trim().parse::<f64>().ok();
         let mut spec = self.spec.clone();
         let mut overrides = self.overrides.clone();
@@ -361,17 +370,16 @@ impl Scenario {
     /// A profile that cannot be read or gives no table, or a [`ConfigError`] from core
     /// (a step above the stability limit names `step_s`).
     pub fn build(&self) -> Result<Box<dyn Plant>, HostError> {
-        let table = self.contact_table()?;
-        let built = plant::build(self.spec.modes, self.params, &table)
-            .ok_or_else(|| self.error_at("modes", "not a built size"))?;
-        built.map_err(|e| self.config_error(&e).into())
+        self.build_on(&self.contact_table()?)
     }
 
-    /// The contact table of the scenario's profiles.
+    /// The contact table of the scenario's wheel and rail profiles: the part of
+    /// [`Scenario::build`] that depends only on the profiles (about 1.5 s to build for the
+    /// shipped ones, read from the cache when built before: `contact_table::cache`).
     ///
     /// # Errors
     ///
-    /// A profile that cannot be read or gives no table, naming its key.
+    /// A profile that cannot be read or gives no table.
     pub fn contact_table(&self) -> Result<ContactTable, HostError> {
         let wheel = Profile::wheel(&self.spec.wheel_profile)
             .map_err(|e| self.error_at("wheel_profile", e.to_string()))?;
@@ -402,6 +410,19 @@ impl Scenario {
         }
         let table = self.contact_table()?;
         Simulation::new(self.params, &table).map_err(|e| self.config_error(&e).into())
+    }
+
+    /// Builds the simulation from the parameters on a contact table of the scenario's
+    /// profiles ([`Scenario::contact_table`]), so that scenarios differing only in other
+    /// keys can share one table.
+    ///
+    /// # Errors
+    ///
+    /// A [`ConfigError`] from core, named by the key it concerns.
+    pub fn build_on(&self, table: &ContactTable) -> Result<Box<dyn Plant>, HostError> {
+        let built = plant::build(self.spec.modes, self.params, table)
+            .ok_or_else(|| self.error_at("modes", "not a built size"))?;
+        built.map_err(|e| self.config_error(&e).into())
     }
 
     fn config_error(&self, e: &ConfigError) -> ScenarioError {
