@@ -212,6 +212,9 @@ fn a_two_point_wheel_shows_each_point() {
 fn zoom_is_4_m_in_the_middle_of_the_leading_curve_body() {
     let run = Synthetic::new();
     let mut s = run.series();
+    // The wheels' own lines only: the y range below is theirs (the points' lines are
+    // `a_two_point_wheel_shows_each_point`'s).
+    s.point_creep_force_factor[1] = [&[], &[]];
     assert_eq!(zoom_window_m(&s), (33.0, 37.0));
     let f = zoom_figure(&s);
     assert_eq!((f.stem, f.grid), ("creep-force-zoom", (2, 1)));
