@@ -54,16 +54,14 @@ pub struct PointLinear {
     pub tangent_zy: [f64; 2],
 }
 
-/// The magnitude of the tangential resultant of point forces `forces` (each in its own
-/// contact plane, with the tangent components of `tangent_zy`), resolved into the track
-/// frame, N.
-pub fn resultant_n(forces: &[CreepForces; 2], tangent_zy: &[[f64; 2]; 2]) -> f64 {
-    let (mut x, mut y, mut z) = (0.0, 0.0, 0.0);
-    for (f, [tz, ty]) in forces.iter().zip(tangent_zy) {
-        x += f.fx_n;
-        y += f.fy_n * ty;
-        z += f.fy_n * tz;
-    }
+/// A point's tangential force `f` (in its own contact plane, with the lateral tangent's
+/// components `[t_z, t_y]`) in the track frame, `[x, y, z]`, N.
+pub fn in_track_frame(f: &CreepForces, [t_z, t_y]: [f64; 2]) -> [f64; 3] {
+    [f.fx_n, f.fy_n * t_y, f.fy_n * t_z]
+}
+
+/// The magnitude of a track-frame force `[x, y, z]`, N.
+pub fn magnitude_n([x, y, z]: [f64; 3]) -> f64 {
     // NOTE: √(x² + y² + z²), not a scaled norm: contact forces are far from overflow.
     libm::sqrt(x * x + y * y + z * z)
 }
@@ -78,16 +76,15 @@ pub fn update_wheel(
     state: &mut StickSlipState,
     points: &[Option<PointLinear>; 2],
 ) -> TangentialForce {
-    let (mut x, mut y, mut z) = (0.0, 0.0, 0.0);
+    let mut r = [0.0; 3];
     let (mut normal_n, mut weighted_slip) = (0.0, 0.0);
     for p in points.iter().flatten() {
         // NOTE: a NaN normal force enters the sum too, and so reaches the output, where the
         // step guard detects it.
         if p.normal_n > 0.0 || p.normal_n.is_nan() {
-            let [tz, ty] = p.tangent_zy;
-            x += p.linear.fx_n;
-            y += p.linear.fy_n * ty;
-            z += p.linear.fy_n * tz;
+            for (r, f) in r.iter_mut().zip(in_track_frame(&p.linear, p.tangent_zy)) {
+                *r += f;
+            }
             normal_n += p.normal_n;
             weighted_slip += p.normal_n * p.slip_velocity_mps;
         }
@@ -97,6 +94,7 @@ pub fn update_wheel(
     } else {
         0.0
     };
+    let [x, y, z] = r;
     let resultant = CreepForces {
         fx_n: x,
         fy_n: libm::sqrt(y * y + z * z),
@@ -160,8 +158,10 @@ mod tests {
             },
         ];
         let tz = [[0.0, 1.0], [libm::sin(g), libm::cos(g)]];
+        let [a, b] = [0, 1].map(|k| in_track_frame(&forces[k], tz[k]));
+        let sum = [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
         let expected = 2.0 * f * (35f64.to_radians()).sin();
-        assert!((resultant_n(&forces, &tz) - expected).abs() < 1e-9 * f);
+        assert!((magnitude_n(sum) - expected).abs() < 1e-9 * f);
     }
 
     /// The equivalent contact slides when the resultant's linear force reaches 3·μs·ΣN,

@@ -316,7 +316,7 @@ pub fn evaluate(
             let linear = kin.map(|k| k.map(|k| k.linear));
             let t = equivalent::update_wheel(law, &mut friction[TREAD], &linear);
             // NOTE: the flange slot's state is unused under this rule; it stays released.
-            friction[FLANGE].update(law, CreepForces::ZERO, 0.0, 0.0);
+            friction[FLANGE] = StickSlipState::default();
             for slot in [TREAD, FLANGE] {
                 tangential[slot] = kin[slot].map(|k| TangentialForce {
                     forces: k.linear.linear.scaled(t.scale),
@@ -330,7 +330,7 @@ pub fn evaluate(
     let mut out = WheelForces::default();
     out.output.contact_shift_m = *shift_m;
     let mut any_slip = false;
-    let (mut tx, mut ty, mut tz) = (0.0, 0.0, 0.0);
+    let mut resultant = [0.0; 3];
     for slot in [TREAD, FLANGE] {
         let (Some(k), Some(t)) = (kin[slot], tangential[slot]) else {
             continue;
@@ -364,19 +364,20 @@ pub fn evaluate(
             creep_force_factor: 0.0,
             saturation_value: 0.0,
         };
-        let [t_z, t_y] = k.linear.tangent_zy;
-        tx += f.fx_n;
-        ty += f.fy_n * t_y;
-        tz += f.fy_n * t_z;
+        for (r, x) in resultant
+            .iter_mut()
+            .zip(equivalent::in_track_frame(&f, k.linear.tangent_zy))
+        {
+            *r += x;
+        }
         out.penetration_m = out.penetration_m.max(k.penetration_m);
         // SOURCE: ∫₀^δ (δ'/G)^{3/2} dδ' = (2/5)·N·δ. Zero for an open point (N = 0).
         out.hertz_energy_j += 0.4 * k.linear.normal_n * k.penetration_m;
         accumulate(&mut out, &k, f, sigma);
     }
-    out.output.fx_n = tx;
-    out.output.fy_n = ty;
-    // NOTE: √(x² + y² + z²), not a scaled norm: contact forces are far from overflow.
-    out.output.tangential_n = libm::sqrt(tx * tx + ty * ty + tz * tz);
+    out.output.fx_n = resultant[0];
+    out.output.fy_n = resultant[1];
+    out.output.tangential_n = equivalent::magnitude_n(resultant);
     out.output.adhesion = match rule {
         SaturationRule::Point if any_slip => Adhesion::Slip,
         SaturationRule::Point => Adhesion::Stick,
