@@ -6,7 +6,8 @@
 //!
 //! JSON keys (one object): `wheel`, `rail` (sources), `gauge_m`, `back_to_back_m`,
 //! `wheel_radius_m`, `rail_inclination`, `equivalent_conicity`, `conicity_amplitude_m`,
-//! `flangeway_clearance_m`, `flange_contact_onset_m` (`left`, `right`: the first shift at
+//! `flangeway_clearance_m` (the smaller side), `flangeway_clearance_per_side_m` (`left`,
+//! `right`), `flange_contact_onset_m` (`left`, `right`: the first shift at
 //! which the flange carries the rigid contact; null if none), `flange_point_onset_m`
 //! (the first shift with a flange point within the 0.5 mm gap tolerance),
 //! and the arrays `shift_m`, `wheelset_roll_rad`, `wheelset_rise_m`,
@@ -30,22 +31,37 @@ use serde::Serialize;
 use super::output::{Report, emit};
 use crate::HostError;
 use crate::contact_table::conicity::DEFAULT_AMPLITUDE_M;
+use crate::contact_table::curving::{self, PAPER_RADIUS_M, Reach, RigidBogie};
 use crate::contact_table::placement::{DEFAULT_GAUGE_M, DEFAULT_WHEEL_RADIUS_M};
-use crate::contact_table::{BuiltTable, Profile, TableOptions, Wheelset, build};
+use crate::contact_table::{BuiltTable, Profile, TableOptions, Wheelset, build_per_rail};
 
 /// Arguments of `railslip contact table`.
 #[derive(Debug, Args)]
 #[command(allow_negative_numbers = true)]
 pub struct TableArgs {
-    /// Wheel profile: `new` or `worn` for the shipped ones, or a profile file (two columns,
-    /// y from the flange back and radius offset z, in mm). Write `./new` for a file of that
-    /// name.
-    #[arg(long, value_name = "FILE|new|worn")]
+    /// Wheel profile: `new` (worn shape), `cone` (1:20), `worn` (hollow) or `measured-worn`
+    /// (CONTACT testbank) for the shipped ones, or a profile file (two columns, y from the
+    /// flange back and radius offset z, in mm; or a MiniProf `.whl` or CONTACT `.prw`
+    /// file). Write `./new` for a file of that name.
+    #[arg(long, value_name = "FILE|new|cone|worn|measured-worn")]
     pub wheel: String,
-    /// Rail profile: `default` for the shipped AS60-like head, or a profile file (two
-    /// columns, y from the rail centreline and height z, in mm, upright).
-    #[arg(long, value_name = "FILE|default", default_value = "default")]
+    /// Rail profile of both rails: `default` for the shipped AS60-like head,
+    /// `measured-high` or `measured-low` (CONTACT testbank), or a profile file (two
+    /// columns, y from the rail centreline and height z, in mm, upright; or a MiniProf
+    /// `.ban` file).
+    #[arg(
+        long,
+        value_name = "FILE|default|measured-high|measured-low",
+        default_value = "default"
+    )]
     pub rail: String,
+    /// Profile of the left rail (+y side), instead of `--rail`.
+    #[arg(long = "rail-left", value_name = "FILE|NAME")]
+    pub rail_left: Option<String>,
+    /// Profile of the right rail (−y side), instead of `--rail`. In a left-hand curve (the
+    /// scenarios' default direction) the right rail is the high rail.
+    #[arg(long = "rail-right", value_name = "FILE|NAME")]
+    pub rail_right: Option<String>,
     /// Track gauge between the gauge faces 14 mm below the rail top [m].
     #[arg(long = "gauge", value_name = "M", default_value_t = DEFAULT_GAUGE_M)]
     pub gauge_m: f64,
@@ -63,6 +79,13 @@ pub struct TableArgs {
         value_parser = parse_inclination
     )]
     pub rail_inclination: f64,
+    /// Curve radius at which the rigid-bogie rolling-radius requirement is stated [m].
+    #[arg(long = "curve-radius", value_name = "M", default_value_t = PAPER_RADIUS_M)]
+    pub curve_radius_m: f64,
+    /// Which rail is the outer (high) one for the requirement: `left` or `right` (a
+    /// left-hand curve's high rail is the right one).
+    #[arg(long = "outer", value_name = "left|right", default_value = "right", value_parser = ["left", "right"])]
+    pub outer: String,
     /// Amplitude of the equivalent-conicity linearisation [m].
     #[arg(long = "amplitude", value_name = "M", default_value_t = DEFAULT_AMPLITUDE_M)]
     pub conicity_amplitude_m: f64,
@@ -94,7 +117,14 @@ fn parse_inclination(s: &str) -> Result<f64, String> {
 
 pub(super) fn run(args: TableArgs, json: bool) -> Result<(), HostError> {
     let wheel = Profile::wheel(&args.wheel)?;
-    let rail = Profile::rail(&args.rail)?;
+    let left_spec = args.rail_left.as_deref().unwrap_or(&args.rail);
+    let right_spec = args.rail_right.as_deref().unwrap_or(&args.rail);
+    let left_rail = Profile::rail(left_spec)?;
+    let right_rail = if right_spec == left_spec {
+        left_rail.clone()
+    } else {
+        Profile::rail(right_spec)?
+    };
     let options = TableOptions {
         wheelset: Wheelset {
             gauge_m: args.gauge_m,
@@ -104,13 +134,56 @@ pub(super) fn run(args: TableArgs, json: bool) -> Result<(), HostError> {
         },
         conicity_amplitude_m: args.conicity_amplitude_m,
     };
-    let table = build(&wheel, &rail, &options)?;
+    let table = build_per_rail(&wheel, &left_rail, &right_rail, &options)?;
     // NOTE: the table must be one core accepts; checking here keeps a bad table from ever
     // reaching a scenario.
     table
         .to_core()
         .map_err(|e| HostError::Usage(format!("the built table fails core's validation: {e}")))?;
-    let report = TableReport::new(&args.wheel, &args.rail, &table);
+    let rail_spec = if left_spec == right_spec {
+        left_spec.to_owned()
+    } else {
+        format!("left {left_spec}, right {right_spec}")
+    };
+    if !(args.curve_radius_m.is_finite() && args.curve_radius_m > 0.0) {
+        return Err(HostError::Usage(format!(
+            "--curve-radius {} must be a positive number of metres",
+            args.curve_radius_m
+        )));
+    }
+    let outer = if args.outer == "left" {
+        Side::Left
+    } else {
+        Side::Right
+    };
+    let bogie = RigidBogie::for_table(&table, outer, args.curve_radius_m)
+        .map_err(|e| HostError::Usage(format!("the rigid-bogie requirement: {e}")))?;
+    let required = bogie.required_m();
+    let rigid_bogie = RigidBogieReport {
+        radius_m: bogie.radius_m,
+        outer_rail: outer.name(),
+        a_over_b: bogie.a_over_b,
+        c22_over_c11: bogie.c22_over_c11,
+        required_rolling_radius_difference_m: required,
+        reach: match curving::reach(&table, outer, required) {
+            Reach::Reached { shift_m } => ReachReport::reached(shift_m, None),
+            Reach::FlangeFirst {
+                shift_m,
+                tread_dr_m,
+            } => ReachReport::failed("flange_first", shift_m, tread_dr_m),
+            Reach::Jump {
+                shift_m,
+                tread_dr_m,
+            } => ReachReport::failed("jump", shift_m, tread_dr_m),
+            Reach::NotInRange => ReachReport {
+                verdict: "not_in_range",
+                shift_m: None,
+                tread_rolling_radius_difference_m: None,
+            },
+        },
+    };
+    let mut report = TableReport::new(&args.wheel, &rail_spec, &table);
+    report.rigid_bogie = rigid_bogie;
     if let Some(path) = &args.csv {
         std::fs::write(path, csv(&table)).map_err(|source| HostError::Write {
             path: path.display().to_string(),
@@ -118,6 +191,44 @@ pub(super) fn run(args: TableArgs, json: bool) -> Result<(), HostError> {
         })?;
     }
     emit(&report, json)
+}
+
+/// The rigid-bogie requirement and where the table meets it ([`curving`]).
+#[derive(Debug, Serialize)]
+struct RigidBogieReport {
+    radius_m: f64,
+    outer_rail: &'static str,
+    a_over_b: f64,
+    c22_over_c11: f64,
+    required_rolling_radius_difference_m: f64,
+    reach: ReachReport,
+}
+
+/// `verdict`: `reached`, `flange_first`, `jump` or `not_in_range`; `shift_m`: where.
+#[derive(Debug, Serialize)]
+struct ReachReport {
+    verdict: &'static str,
+    shift_m: Option<f64>,
+    /// |Δr| just before a flange contact or a jump, m.
+    tread_rolling_radius_difference_m: Option<f64>,
+}
+
+impl ReachReport {
+    fn reached(shift_m: f64, tread: Option<f64>) -> Self {
+        Self {
+            verdict: "reached",
+            shift_m: Some(shift_m),
+            tread_rolling_radius_difference_m: tread,
+        }
+    }
+
+    fn failed(verdict: &'static str, shift_m: f64, tread_dr_m: f64) -> Self {
+        Self {
+            verdict,
+            shift_m: Some(shift_m),
+            tread_rolling_radius_difference_m: Some(tread_dr_m),
+        }
+    }
 }
 
 /// The flange-contact onsets, m.
@@ -187,6 +298,7 @@ struct TableReport {
     equivalent_conicity: f64,
     conicity_amplitude_m: f64,
     flangeway_clearance_m: Option<f64>,
+    flangeway_clearance_per_side_m: Onset,
     flange_contact_onset_m: Onset,
     flange_point_onset_m: Onset,
     shift_m: Vec<f64>,
@@ -195,8 +307,9 @@ struct TableReport {
     rolling_radius_difference_m: Vec<f64>,
     left: WheelArrays,
     right: WheelArrays,
+    rigid_bogie: RigidBogieReport,
     #[serde(skip)]
-    sources: (String, String),
+    sources: (String, String, String),
 }
 
 impl TableReport {
@@ -211,6 +324,10 @@ impl TableReport {
             equivalent_conicity: t.equivalent_conicity,
             conicity_amplitude_m: t.conicity_amplitude_m,
             flangeway_clearance_m: t.flangeway_clearance_m,
+            flangeway_clearance_per_side_m: Onset {
+                left: t.flangeway_clearance_per_side_m[0],
+                right: t.flangeway_clearance_per_side_m[1],
+            },
             flange_contact_onset_m: Onset {
                 left: t.flange_contact_onset_m(Side::Left),
                 right: t.flange_contact_onset_m(Side::Right),
@@ -225,7 +342,23 @@ impl TableReport {
             rolling_radius_difference_m: t.rolling_radius_difference_m.clone(),
             left: WheelArrays::new(&t.left),
             right: WheelArrays::new(&t.right),
-            sources: (t.wheel_source.clone(), t.rail_source.clone()),
+            rigid_bogie: RigidBogieReport {
+                radius_m: f64::NAN,
+                outer_rail: "right",
+                a_over_b: f64::NAN,
+                c22_over_c11: f64::NAN,
+                required_rolling_radius_difference_m: f64::NAN,
+                reach: ReachReport {
+                    verdict: "not_in_range",
+                    shift_m: None,
+                    tread_rolling_radius_difference_m: None,
+                },
+            },
+            sources: (
+                t.wheel_source.clone(),
+                t.rail_source.clone(),
+                t.right_rail_source.clone(),
+            ),
         }
     }
 }
@@ -239,7 +372,12 @@ impl Report for TableReport {
         let mut s = String::new();
         let _ = writeln!(s, "contact-geometry table");
         let _ = writeln!(s, "wheel profile            {}", self.sources.0);
-        let _ = writeln!(s, "rail profile             {}", self.sources.1);
+        if self.sources.1 == self.sources.2 {
+            let _ = writeln!(s, "rail profile             {}", self.sources.1);
+        } else {
+            let _ = writeln!(s, "left rail profile        {}", self.sources.1);
+            let _ = writeln!(s, "right rail profile       {}", self.sources.2);
+        }
         let _ = writeln!(
             s,
             "gauge                    {:.1} mm (back-to-back {:.1} mm)",
@@ -265,8 +403,9 @@ impl Report for TableReport {
         );
         let _ = writeln!(
             s,
-            "flangeway clearance      {} per side (wheelset centred)",
-            mm(self.flangeway_clearance_m).trim_start_matches('+')
+            "flangeway clearance      left {}, right {} (wheelset centred)",
+            mm(self.flangeway_clearance_per_side_m.left).trim_start_matches('+'),
+            mm(self.flangeway_clearance_per_side_m.right).trim_start_matches('+')
         );
         let _ = writeln!(
             s,
@@ -279,6 +418,35 @@ impl Report for TableReport {
             "flange point from        left wheel {}, right wheel {} (flange within 0.5 mm)",
             mm(self.flange_point_onset_m.left),
             mm(self.flange_point_onset_m.right)
+        );
+        let b = &self.rigid_bogie;
+        let _ = writeln!(
+            s,
+            "rigid bogie, R {:.0} m     |dr| >= {:.2} mm (2 r0 (b0 + C22/C11 l^2/b0)/R, C22/C11 = {:.3} at a/b = {:.2}, {} rail outer)",
+            b.radius_m,
+            b.required_rolling_radius_difference_m * 1e3,
+            b.c22_over_c11,
+            b.a_over_b,
+            b.outer_rail
+        );
+        let at = |v: Option<f64>| mm(v).trim_start_matches('+').to_owned();
+        let _ = writeln!(
+            s,
+            "                         {}",
+            match b.reach.verdict {
+                "reached" => format!("reached on the tread at shift {}", mm(b.reach.shift_m)),
+                "flange_first" => format!(
+                    "NOT reached: flange contact at shift {} first, the tread gives |dr| = {}",
+                    mm(b.reach.shift_m),
+                    at(b.reach.tread_rolling_radius_difference_m)
+                ),
+                "jump" => format!(
+                    "NOT reached: the contact jumps at shift {} first, |dr| = {} before",
+                    mm(b.reach.shift_m),
+                    at(b.reach.tread_rolling_radius_difference_m)
+                ),
+                _ => "NOT reached within the table".to_owned(),
+            }
         );
         let _ = writeln!(s);
         let _ = writeln!(

@@ -43,8 +43,11 @@ impl Default for TableOptions {
 pub struct BuiltTable {
     /// Where the wheel profile came from.
     pub wheel_source: String,
-    /// Where the rail profile came from.
+    /// Where the left rail's profile came from.
     pub rail_source: String,
+    /// Where the right rail's profile came from (the same as `rail_source` when both rails
+    /// share a profile).
+    pub right_rail_source: String,
     /// The wheelset as used (validated, back-to-back resolved).
     pub wheelset: Wheelset,
     /// The grid (core's).
@@ -63,9 +66,13 @@ pub struct BuiltTable {
     pub equivalent_conicity: f64,
     /// The amplitude of the conicity, m.
     pub conicity_amplitude_m: f64,
-    /// Horizontal clearance between flange and rail with the wheelset centred, per side,
-    /// m; `None` when the wheel has no flange reaching [`CLEARANCE_DEPTH_M`].
+    /// Horizontal clearance between flange and rail with the wheelset centred, m: the
+    /// smaller of the two sides'; `None` when the wheel has no flange reaching
+    /// [`CLEARANCE_DEPTH_M`].
     pub flangeway_clearance_m: Option<f64>,
+    /// The same clearance for each side, left then right, m (they differ when the rails'
+    /// profiles do).
+    pub flangeway_clearance_per_side_m: [Option<f64>; 2],
 }
 
 impl BuiltTable {
@@ -124,31 +131,56 @@ impl BuiltTable {
     }
 }
 
-/// Builds the table of `wheel` on `rail`.
+/// Builds the table of `wheel` on two rails of the profile `rail`.
+///
+/// # Errors
+///
+/// As [`build_per_rail`].
+pub fn build(
+    wheel: &Profile,
+    rail: &Profile,
+    options: &TableOptions,
+) -> Result<BuiltTable, HostError> {
+    build_per_rail(wheel, rail, rail, options)
+}
+
+/// Builds the table of `wheel` on a left rail of profile `left_rail` and a right rail of
+/// profile `right_rail`. Each rail is placed by its own gauge face (the gauge is measured
+/// between the two faces, [`Placement::new`]); each wheel's contact geometry is that of its
+/// own rail; the rigid pose couples them.
 ///
 /// # Errors
 ///
 /// [`HostError::Param`] for options out of range, [`HostError::Profile`] when the profiles
 /// do not cover the contact or cannot be placed, [`HostError::Usage`] when the wheelset
 /// does not fit the gauge (no flangeway clearance).
-pub fn build(
+pub fn build_per_rail(
     wheel: &Profile,
-    rail: &Profile,
+    left_rail: &Profile,
+    right_rail: &Profile,
     options: &TableOptions,
 ) -> Result<BuiltTable, HostError> {
     let wheelset = options.wheelset.validated()?;
     let amplitude = conicity::validated_amplitude(options.conicity_amplitude_m)?;
-    let p = Placement::new(wheel, rail, &wheelset)?;
+    let pl = Placement::new(wheel, left_rail, &wheelset)?;
+    // NOTE: with one profile for both rails the right placement is the left one; building
+    // it again would double the sampling cost for the same numbers.
+    let pr_own = if std::ptr::eq(left_rail, right_rail) || left_rail == right_rail {
+        None
+    } else {
+        Some(Placement::new(wheel, right_rail, &wheelset)?)
+    };
+    let pr = pr_own.as_ref().unwrap_or(&pl);
     let grid = ShiftGrid::DEFAULT;
     let shift_m: Vec<f64> = (0..LEN).map(|i| grid.shift_m(i)).collect();
     let poses: Vec<Pose> = shift_m
         .iter()
-        .map(|&s| rigid::solve(&p, s))
+        .map(|&s| rigid::solve(&pl, pr, s))
         .collect::<Result<_, _>>()?;
     let mut candidates = Vec::with_capacity(LEN);
     for pose in &poses {
-        let l = rigid::contacts(&p, pose.shift_m, pose.roll_rad, "left")?;
-        let r = rigid::contacts(&p, -pose.shift_m, -pose.roll_rad, "right")?;
+        let l = rigid::contacts(&pl, pose.shift_m, pose.roll_rad, "left")?;
+        let r = rigid::contacts(pr, -pose.shift_m, -pose.roll_rad, "right")?;
         candidates.push((l, r));
     }
     let left: Vec<ContactGeometry> = candidates.iter().map(|c| assign(&c.0)).collect();
@@ -165,38 +197,34 @@ pub fn build(
             rise_m: q.pivot_z_m + wheelset.wheel_radius_m * q.roll_rad.cos() - z0,
         })
         .collect();
-    let clearance = flangeway_clearance(&p, &poses[CENTRE], &candidates[CENTRE].0);
-    // NOTE: a wheelset too wide for the gauge rests on its flange tips; its centred rigid
-    // contact is then within CLEARANCE_DEPTH_M of the flange crest in radius.
-    let crest = p
-        .wheel
-        .z_m
-        .iter()
-        .enumerate()
-        .fold((0, f64::NEG_INFINITY), |best, (i, &z)| {
-            if z > best.1 { (i, z) } else { best }
-        });
-    let centred_on_flange = left[CENTRE].flange.is_some()
-        || (crest.0 > 0
-            && left[CENTRE]
-                .rigid()
-                .is_some_and(|c| p.wheel.pchip.eval(c.wheel_y_m).0 > crest.1 - CLEARANCE_DEPTH_M));
-    if centred_on_flange || clearance.is_some_and(|c| c <= 0.0) {
-        return Err(HostError::Usage(format!(
-            "the wheelset does not fit the gauge: with back-to-back {:.1} mm on gauge {:.1} mm \
-             the centred wheelset {}",
-            wheelset.back_to_back_m.unwrap_or_default() * 1e3,
-            wheelset.gauge_m * 1e3,
-            match clearance {
-                Some(c) if c <= 0.0 => format!("has its flanges {:.2} mm into the rails", -c * 1e3),
-                _ => "touches the rails with its flanges".to_owned(),
-            }
-        )));
+    let centre = &poses[CENTRE];
+    let mirrored = Pose {
+        shift_m: -centre.shift_m,
+        roll_rad: -centre.roll_rad,
+        pivot_z_m: centre.pivot_z_m,
+    };
+    let per_side = [
+        flangeway_clearance(&pl, centre, &candidates[CENTRE].0),
+        flangeway_clearance(pr, &mirrored, &candidates[CENTRE].1),
+    ];
+    for (side, (p, node, clearance)) in [
+        (&pl, &left[CENTRE], per_side[0]),
+        (pr, &right[CENTRE], per_side[1]),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        check_fits(p, node, clearance, &wheelset, Side::BOTH[side])?;
     }
-    let equivalent_conicity = conicity::equivalent_conicity(&p, amplitude)?;
+    let clearance = match per_side {
+        [Some(a), Some(b)] => Some(a.min(b)),
+        [a, b] => a.or(b),
+    };
+    let equivalent_conicity = conicity::equivalent_conicity(&pl, pr, amplitude)?;
     Ok(BuiltTable {
         wheel_source: wheel.source.clone(),
-        rail_source: rail.source.clone(),
+        rail_source: left_rail.source.clone(),
+        right_rail_source: right_rail.source.clone(),
         wheelset,
         grid,
         shift_m,
@@ -207,7 +235,46 @@ pub fn build(
         equivalent_conicity,
         conicity_amplitude_m: amplitude,
         flangeway_clearance_m: clearance,
+        flangeway_clearance_per_side_m: per_side,
     })
+}
+
+/// Refuses a wheelset too wide for the gauge on one side.
+fn check_fits(
+    p: &Placement,
+    centred: &ContactGeometry,
+    clearance: Option<f64>,
+    wheelset: &Wheelset,
+    side: Side,
+) -> Result<(), HostError> {
+    // NOTE: a wheelset too wide for the gauge rests on its flange tips; its centred rigid
+    // contact is then within CLEARANCE_DEPTH_M of the flange crest in radius.
+    let crest = p
+        .wheel
+        .z_m
+        .iter()
+        .enumerate()
+        .fold((0, f64::NEG_INFINITY), |best, (i, &z)| {
+            if z > best.1 { (i, z) } else { best }
+        });
+    let centred_on_flange = centred.flange.is_some()
+        || (crest.0 > 0
+            && centred
+                .rigid()
+                .is_some_and(|c| p.wheel.pchip.eval(c.wheel_y_m).0 > crest.1 - CLEARANCE_DEPTH_M));
+    if centred_on_flange || clearance.is_some_and(|c| c <= 0.0) {
+        return Err(HostError::Usage(format!(
+            "the wheelset does not fit the gauge: with back-to-back {:.1} mm on gauge {:.1} mm \
+             the centred wheelset {} on the {side} rail",
+            wheelset.back_to_back_m.unwrap_or_default() * 1e3,
+            wheelset.gauge_m * 1e3,
+            match clearance {
+                Some(c) if c <= 0.0 => format!("has its flange {:.2} mm into the rail", -c * 1e3),
+                _ => "touches the rail with its flange".to_owned(),
+            }
+        )));
+    }
+    Ok(())
 }
 
 /// Assigns each node's candidates to the tread and flange slots of one wheel: each slot

@@ -44,21 +44,26 @@ pub fn validated_amplitude(amplitude_m: f64) -> Result<f64, ParamError> {
     )
 }
 
-/// The rolling-radius difference at the rigid contact for shift `shift_m`, m.
+/// The rolling-radius difference at the rigid contact for shift `shift_m`, m, with the
+/// left and right wheel–rail placements (see [`rigid::solve`]).
 ///
 /// # Errors
 ///
 /// As [`rigid::solve`] and [`rigid::contacts`].
-pub fn rolling_radius_difference(p: &Placement, shift_m: f64) -> Result<f64, ProfileError> {
-    let pose = rigid::solve(p, shift_m)?;
+pub fn rolling_radius_difference(
+    left: &Placement,
+    right: &Placement,
+    shift_m: f64,
+) -> Result<f64, ProfileError> {
+    let pose = rigid::solve(left, right, shift_m)?;
     let radius = |c: Vec<rigid::Located>| {
         c.iter()
             .find(|l| l.point.gap_m == 0.0)
             .map_or(f64::NAN, |l| l.point.rolling_radius_m)
     };
-    let left = radius(rigid::contacts(p, shift_m, pose.roll_rad, "left")?);
-    let right = radius(rigid::contacts(p, -shift_m, -pose.roll_rad, "right")?);
-    Ok(left - right)
+    let r_left = radius(rigid::contacts(left, shift_m, pose.roll_rad, "left")?);
+    let r_right = radius(rigid::contacts(right, -shift_m, -pose.roll_rad, "right")?);
+    Ok(r_left - r_right)
 }
 
 /// The equivalent conicity at amplitude `amplitude_m` (dimensionless).
@@ -66,12 +71,16 @@ pub fn rolling_radius_difference(p: &Placement, shift_m: f64) -> Result<f64, Pro
 /// # Errors
 ///
 /// As [`rolling_radius_difference`].
-pub fn equivalent_conicity(p: &Placement, amplitude_m: f64) -> Result<f64, ProfileError> {
+pub fn equivalent_conicity(
+    left: &Placement,
+    right: &Placement,
+    amplitude_m: f64,
+) -> Result<f64, ProfileError> {
     let mut sum = 0.0;
     for j in 0..NODES {
         let theta = 2.0 * std::f64::consts::PI * (j as f64 + 0.5) / NODES as f64;
         let s = theta.sin();
-        sum += rolling_radius_difference(p, amplitude_m * s)? * s;
+        sum += rolling_radius_difference(left, right, amplitude_m * s)? * s;
     }
     // (1/(2π y0))·Σ Δr_j sin θ_j · (2π/N)
     Ok(sum / (NODES as f64 * amplitude_m))

@@ -7,9 +7,9 @@
 //! - [`new_wheel`]: 1:20 conical tread, R18 flange root, 70° flank, R15 flange tip, 28 mm
 //!   flange height above the tape circle; flank 30.5 mm from the flange back 14 mm above
 //!   the tape circle (32.2 mm thick 10 mm above it).
-//! - [`worn_wheel`]: the new wheel after hollow tread wear ([`Wear::SHIPPED`]): a concave
-//!   R350 tread 2 mm deep under the rail crown, a tighter R140 worn zone towards the flange
-//!   (where a worn wheel conforms to the rail's gauge shoulder), an R14 root, a flank worn
+//! - [`worn_wheel`]: the cone wheel after hollow tread wear ([`Wear::SHIPPED`]): a concave
+//!   R350 tread 2 mm deep under the rail crown, a tighter R110 worn zone towards the flange
+//!   (where a worn wheel conforms to the rail's gauge shoulder), an R17 root, a flank worn
 //!   1.5 mm thinner and steeper (72°), and a convex R40 false flange on the field side
 //!   where the unworn cone remains.
 //! - [`rail`]: an AS60-like head: R300 crown, R80 shoulders, R13 corners, side faces
@@ -21,7 +21,7 @@
 //! `RAILSLIP_REGENERATE_PROFILES=1 cargo test -p railslip shipped_profiles_match_the_generator`,
 //! and that test fails whenever a shipped file and this generator disagree. The worn wheel
 //! was tuned with the ignored test `explore_worn_wheels`, which prints a candidate's table:
-//! `WEAR=350,71,2,14,140,62 cargo test -p railslip explore_worn -- --ignored --nocapture`
+//! `WEAR=350,71,2,17,110,58 cargo test -p railslip explore_worn -- --ignored --nocapture`
 //! (hollow radius, hollow centre, depth, root radius, worn-zone radius, worn-zone start,
 //! in mm).
 //!
@@ -230,8 +230,8 @@ fn field_end(from: P) -> [Piece; 2] {
     ]
 }
 
-/// The new wheel's points, mm.
-pub fn new_wheel() -> Vec<(f64, f64)> {
+/// The 1:20 cone wheel's points, mm.
+pub fn cone_wheel() -> Vec<(f64, f64)> {
     let (back, tip_c, flank_top, flank) = flange(30.5, 70.0);
     let root_r = 18.0;
     let root_c = fillet(flank, 1.0, cone(), 1.0, root_r, P::new(50.0, 18.0));
@@ -249,6 +249,86 @@ pub fn new_wheel() -> Vec<(f64, f64)> {
         },
     ];
     pieces.extend(field_end(cone().touch(root_c)));
+    sample(&pieces)
+}
+
+/// The shape of the new worn-shape wheel ([`new_wheel`]): a tread whose transverse radius
+/// is finite and varies across it, as in the worn-shape (ANZR-1 family) profiles, blended
+/// into the same flange as the cone.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WornShape {
+    /// Where the concave tread arc leaves the 1:20 cone, mm from the flange back: field side
+    /// of this the tread is the cone (radius ∞).
+    pub tread_start_mm: f64,
+    /// Radius of the concave tread arc, mm (larger than the rail crown's R300, so the
+    /// centred contact stays a single point).
+    pub tread_radius_mm: f64,
+    /// Where the tighter root zone takes over from the tread arc, mm from the flange back.
+    pub zone_start_mm: f64,
+    /// Radius of the concave root zone, mm (larger than the rail shoulders' R80).
+    pub zone_radius_mm: f64,
+    /// Radius of the flange root fillet, mm.
+    pub root_radius_mm: f64,
+}
+
+impl WornShape {
+    /// The shipped new wheel.
+    pub const SHIPPED: Self = Self {
+        tread_start_mm: 76.0,
+        tread_radius_mm: 450.0,
+        zone_start_mm: 56.0,
+        zone_radius_mm: 120.0,
+        root_radius_mm: 16.0,
+    };
+}
+
+/// The new wheel's points, mm: a worn-shape tread ([`WornShape::SHIPPED`]) on the cone's
+/// flange (70° flank 30.5 mm from the flange back 14 mm above the tape circle, R15 tip,
+/// 28 mm high).
+pub fn new_wheel() -> Vec<(f64, f64)> {
+    worn_shape_wheel(&WornShape::SHIPPED)
+}
+
+/// A worn-shape wheel's points for any shape, mm.
+pub fn worn_shape_wheel(w: &WornShape) -> Vec<(f64, f64)> {
+    let (back, tip_c, flank_top, flank) = flange(30.5, 70.0);
+    let n = cone_normal();
+    let start = cone().touch(P::new(w.tread_start_mm, 0.0));
+    let tread_c = start.add(n.scale(w.tread_radius_mm));
+    let handover = P::new(
+        w.zone_start_mm,
+        tread_c.z - (w.tread_radius_mm.powi(2) - (w.zone_start_mm - tread_c.y).powi(2)).sqrt(),
+    );
+    let zone_c = handover.add(tread_c.sub(handover).unit().scale(w.zone_radius_mm));
+    let zone = Curve::Circle {
+        c: zone_c,
+        r: w.zone_radius_mm,
+    };
+    let root_c = fillet(flank, 1.0, zone, -1.0, w.root_radius_mm, P::new(45.0, 16.0));
+    let mut pieces = vec![
+        Piece::Arc {
+            c: tip_c,
+            from: back,
+            to: flank_top,
+        },
+        Piece::Line(flank_top, flank.touch(root_c)),
+        Piece::Arc {
+            c: root_c,
+            from: flank.touch(root_c),
+            to: zone.touch(root_c),
+        },
+        Piece::Arc {
+            c: zone_c,
+            from: zone.touch(root_c),
+            to: handover,
+        },
+        Piece::Arc {
+            c: tread_c,
+            from: handover,
+            to: start,
+        },
+    ];
+    pieces.extend(field_end(start));
     sample(&pieces)
 }
 
@@ -283,10 +363,10 @@ impl Wear {
         hollow_radius_mm: 350.0,
         hollow_centre_mm: 71.0,
         hollow_depth_mm: 2.0,
-        root_radius_mm: 14.0,
+        root_radius_mm: 17.0,
         false_flange_radius_mm: 40.0,
-        root_zone_radius_mm: 140.0,
-        root_zone_start_mm: 62.0,
+        root_zone_radius_mm: 110.0,
+        root_zone_start_mm: 58.0,
         flank_mm: 29.0,
         flank_angle_deg: 72.0,
     };
@@ -431,10 +511,10 @@ pub fn shipped_files() -> Vec<(&'static str, String)> {
         "increasing towards the field side; z = radius offset from the nominal rolling radius,",
         "positive = larger radius (the flange tip has z > 0). Tape circle at y = 70 mm, z = 0.",
     ];
-    let mut new = wheel_conv.to_vec();
-    new.extend([
+    let mut cone = wheel_conv.to_vec();
+    cone.extend([
         "",
-        "New narrow-gauge freight wheel, ANZR-1-like in its main dimensions:",
+        "New narrow-gauge freight wheel with a conical tread (railslip's 'cone'):",
         "1:20 conical tread from the flange root to y = 125 mm, then a 5 mm x 45 deg chamfer;",
         "R18 flange root; straight 70 deg flank through (30.5, 14), i.e. 30.5 mm from the",
         "flange back 14 mm above the tape circle (32.2 mm thick 10 mm above it); R15 flange",
@@ -442,14 +522,26 @@ pub fn shipped_files() -> Vec<(&'static str, String)> {
         "drawn to 75 deg past the crest (the flange back face itself is vertical and omitted).",
         "Rim width 130 mm. Points every 0.25 mm of arc length or less.",
     ]);
+    let mut new = wheel_conv.to_vec();
+    new.extend([
+        "",
+        "New narrow-gauge freight wheel of the worn-shape kind (the ANZR-1 family is one),",
+        "built by railslip from arcs (WornShape::SHIPPED), not from ANZR-1 coordinates:",
+        "1:20 cone from y = 76 mm to 125 mm, then a 5 mm x 45 deg chamfer; towards the",
+        "flange a concave R450 tread arc tangent to the cone at y = 76 mm, a concave R120",
+        "root zone from y = 56 mm, an R16 flange root; the cone wheel's flange (straight",
+        "70 deg flank through (30.5, 14), R15 tip, 28 mm above the tape circle).",
+        "The tread's transverse radius thus varies: inf, -450, -120, -16 mm from the field",
+        "side to the flange. Rim width 130 mm. Points every 0.25 mm of arc length or less.",
+    ]);
     let mut worn = wheel_conv.to_vec();
     worn.extend([
         "",
-        "Hollow-worn narrow-gauge freight wheel, built from the new one (Wear::SHIPPED):",
+        "Hollow-worn narrow-gauge freight wheel, built from the cone wheel (Wear::SHIPPED):",
         "tread worn into a concave R350 arc whose deepest point, 2 mm below the original cone",
         "(normal to it), is at y = 71 mm, under the rail crown of the centred wheelset;",
-        "from y = 62 mm towards the flange a tighter concave R140 worn zone (tangent to the",
-        "hollow), where a hollow-worn wheel conforms to the rail's gauge shoulder; R14 root;",
+        "from y = 58 mm towards the flange a tighter concave R110 worn zone (tangent to the",
+        "hollow), where a hollow-worn wheel conforms to the rail's gauge shoulder; R17 root;",
         "flank worn to 72 deg, 29.0 mm from the flange back 14 mm above the tape circle",
         "(1.5 mm thinner than new); R15 tip, 28 mm above the original tape circle, drawn",
         "back to y = 0.5 mm;",
@@ -470,8 +562,12 @@ pub fn shipped_files() -> Vec<(&'static str, String)> {
     ];
     vec![
         (
+            "wheel-cone.txt",
+            to_text(&cone_wheel(), &header("new wheel, 1:20 cone", &cone)),
+        ),
+        (
             "wheel-new.txt",
-            to_text(&new_wheel(), &header("new wheel (1:20 cone)", &new)),
+            to_text(&new_wheel(), &header("new wheel, worn shape", &new)),
         ),
         (
             "wheel-worn.txt",
@@ -562,14 +658,14 @@ mod tests {
 
     #[test]
     fn profiles_are_functions_of_y() {
-        for pts in [new_wheel(), worn_wheel(), rail()] {
+        for pts in [new_wheel(), cone_wheel(), worn_wheel(), rail()] {
             assert!(strictly_increasing(&pts));
         }
     }
 
     #[test]
-    fn new_wheel_has_the_stated_dimensions() {
-        let w = new_wheel();
+    fn cone_wheel_has_the_stated_dimensions() {
+        let w = cone_wheel();
         let z_at = |y: f64| {
             w.windows(2)
                 .find(|p| p[0].0 <= y && y <= p[1].0)

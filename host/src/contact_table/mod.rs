@@ -85,11 +85,13 @@ use std::fmt;
 pub mod build;
 pub mod conicity;
 pub mod construct;
+pub mod curving;
+pub mod measured;
 pub mod placement;
 pub mod profile;
 pub mod rigid;
 
-pub use self::build::{BuiltTable, TableOptions, build};
+pub use self::build::{BuiltTable, TableOptions, build, build_per_rail};
 pub use self::placement::Wheelset;
 pub use self::profile::Profile;
 

@@ -18,7 +18,20 @@ pub const MIN_POINTS: usize = 10;
 pub const MAX_EXTENT_M: f64 = 1.0;
 
 /// The shipped new wheel: 1:20 cone, R18 flange root, 70° flange, 28 mm flange height.
+pub const CONE_WHEEL: &str = include_str!("../../profiles/wheel-cone.txt");
+/// The shipped new worn-shape wheel (ANZR-1 kind): finite tread radii, R16 root, 70° flank.
 pub const NEW_WHEEL: &str = include_str!("../../profiles/wheel-new.txt");
+/// A measured hollow-worn heavy-haul wheel (CONTACT testbank, `worn_high_mileage.prw`).
+pub const MEASURED_WORN_WHEEL: &str = include_str!("../../profiles/measured/worn_high_mileage.prw");
+/// An averaged measured high (outer) rail of a curve (CONTACT testbank, `avg_HR.BAN`).
+pub const MEASURED_HIGH_RAIL: &str = include_str!("../../profiles/measured/avg_HR.BAN");
+/// An averaged measured low (inner) rail of a curve (CONTACT testbank, `avg_low2.ban`).
+pub const MEASURED_LOW_RAIL: &str = include_str!("../../profiles/measured/avg_low2.ban");
+
+/// The built-in wheel names, for help texts and errors.
+pub const WHEEL_NAMES: &str = "new, cone, worn, measured-worn";
+/// The built-in rail names.
+pub const RAIL_NAMES: &str = "default, measured-high, measured-low";
 /// The shipped worn wheel: hollow tread R300 with a false flange, worn flange.
 pub const WORN_WHEEL: &str = include_str!("../../profiles/wheel-worn.txt");
 /// The shipped rail: AS60-like head (R300 crown, R80 shoulders, R13 corners, 70 mm).
@@ -151,52 +164,79 @@ impl Profile {
         })
     }
 
-    /// Reads and parses a profile file.
+    /// Parses a profile of `body` in any format railslip reads: a measured file
+    /// (MiniProf `.whl`/`.ban`, CONTACT `.prw`, recognised by their content and read by
+    /// [`measured`](super::measured)) or railslip's own two-column format.
     ///
     /// # Errors
     ///
-    /// [`ProfileError`] when the file cannot be read, or as [`parse`](Self::parse).
-    pub fn read(path: &Path) -> Result<Self, ProfileError> {
+    /// As [`parse`](Self::parse) or [`measured::read`](super::measured::read).
+    pub fn parse_any(text: &str, source: &str, body: Body) -> Result<Self, ProfileError> {
+        match super::measured::Format::detect(text) {
+            Some(format) => super::measured::read(text, source, format, body),
+            None => Self::parse(text, source),
+        }
+    }
+
+    /// Reads and parses a profile file of `body`, in any format [`parse_any`](Self::parse_any)
+    /// reads.
+    ///
+    /// # Errors
+    ///
+    /// [`ProfileError`] when the file cannot be read, or as [`parse_any`](Self::parse_any).
+    pub fn read(path: &Path, body: Body) -> Result<Self, ProfileError> {
         let source = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| ProfileError {
             path: source.clone(),
             line: None,
             message: format!("cannot read: {e}"),
         })?;
-        Self::parse(&text, &source)
+        Self::parse_any(&text, &source, body)
     }
 
-    /// A wheel profile: `new` or `worn` for the shipped ones, anything else a file path.
+    /// A wheel profile: a built-in name ([`WHEEL_NAMES`]) or a file path.
     ///
     /// # Errors
     ///
     /// As [`read`](Self::read).
     pub fn wheel(spec: &str) -> Result<Self, ProfileError> {
+        let built_in = |text: &str, name: &str| {
+            Self::parse_any(
+                text,
+                &format!("built-in wheel '{spec}' ({name})"),
+                Body::Wheel,
+            )
+        };
         match spec {
-            "new" => Self::parse(
-                NEW_WHEEL,
-                "built-in wheel 'new' (host/profiles/wheel-new.txt)",
+            "new" => built_in(NEW_WHEEL, "host/profiles/wheel-new.txt"),
+            "cone" => built_in(CONE_WHEEL, "host/profiles/wheel-cone.txt"),
+            "worn" => built_in(WORN_WHEEL, "host/profiles/wheel-worn.txt"),
+            "measured-worn" => built_in(
+                MEASURED_WORN_WHEEL,
+                "host/profiles/measured/worn_high_mileage.prw",
             ),
-            "worn" => Self::parse(
-                WORN_WHEEL,
-                "built-in wheel 'worn' (host/profiles/wheel-worn.txt)",
-            ),
-            path => Self::read(Path::new(path)),
+            path => Self::read(Path::new(path), Body::Wheel),
         }
     }
 
-    /// A rail profile: `default` for the shipped one, anything else a file path.
+    /// A rail profile: a built-in name ([`RAIL_NAMES`]) or a file path.
     ///
     /// # Errors
     ///
     /// As [`read`](Self::read).
     pub fn rail(spec: &str) -> Result<Self, ProfileError> {
+        let built_in = |text: &str, name: &str| {
+            Self::parse_any(
+                text,
+                &format!("built-in rail '{spec}' ({name})"),
+                Body::Rail,
+            )
+        };
         match spec {
-            "default" => Self::parse(
-                DEFAULT_RAIL,
-                "built-in rail 'default' (host/profiles/rail-as60-like.txt)",
-            ),
-            path => Self::read(Path::new(path)),
+            "default" => built_in(DEFAULT_RAIL, "host/profiles/rail-as60-like.txt"),
+            "measured-high" => built_in(MEASURED_HIGH_RAIL, "host/profiles/measured/avg_HR.BAN"),
+            "measured-low" => built_in(MEASURED_LOW_RAIL, "host/profiles/measured/avg_low2.ban"),
+            path => Self::read(Path::new(path), Body::Rail),
         }
     }
 
@@ -490,7 +530,8 @@ mod tests {
 
     #[test]
     fn unreadable_file_names_the_path() {
-        let e = Profile::read(Path::new("/nonexistent/railslip/wheel.prf")).unwrap_err();
+        let e =
+            Profile::read(Path::new("/nonexistent/railslip/wheel.prf"), Body::Wheel).unwrap_err();
         assert!(
             e.to_string()
                 .starts_with("/nonexistent/railslip/wheel.prf: cannot read:"),
@@ -500,7 +541,15 @@ mod tests {
 
     #[test]
     fn shipped_profiles_parse() {
-        for (spec, wheel) in [("new", true), ("worn", true), ("default", false)] {
+        for (spec, wheel) in [
+            ("new", true),
+            ("cone", true),
+            ("worn", true),
+            ("measured-worn", true),
+            ("default", false),
+            ("measured-high", false),
+            ("measured-low", false),
+        ] {
             let p = if wheel {
                 Profile::wheel(spec)
             } else {

@@ -106,29 +106,32 @@ fn argmin(g: &[f64]) -> Option<usize> {
 }
 
 /// Solves the rigid pose at `shift_m`: the roll at which the left and right wheels' lowest
-/// gaps are equal (fixed-count bisection), then the height that makes them zero.
+/// gaps are equal (fixed-count bisection), then the height that makes them zero. `left`
+/// and `right` are the two wheel–rail placements; both are computed in the left wheel's
+/// frame, the right one mirrored (shift and roll negated), so a wheelset on two equal rails
+/// passes the same placement twice.
 ///
 /// # Errors
 ///
 /// [`ProfileError`] (on the wheel) when the wheel does not overlap its rail, or when the
 /// roll bracket does not hold a solution.
-pub fn solve(p: &Placement, shift_m: f64) -> Result<Pose, ProfileError> {
+pub fn solve(left: &Placement, right: &Placement, shift_m: f64) -> Result<Pose, ProfileError> {
     let no_overlap = || ProfileError {
-        path: p.wheel_source.clone(),
+        path: left.wheel_source.clone(),
         line: None,
         message: format!(
             "at shift {:+.2} mm the wheel does not lie over the rail profile",
             shift_m * 1e3
         ),
     };
-    let left = |roll: f64| min_gap(&p.gap(shift_m, roll)).ok_or_else(no_overlap);
+    let left_gap = |roll: f64| min_gap(&left.gap(shift_m, roll)).ok_or_else(no_overlap);
     // NOTE: the right wheel is the left one mirrored: shift and roll negated.
-    let right = |roll: f64| min_gap(&p.gap(-shift_m, -roll)).ok_or_else(no_overlap);
-    let diff = |roll: f64| -> Result<f64, ProfileError> { Ok(left(roll)? - right(roll)?) };
+    let right_gap = |roll: f64| min_gap(&right.gap(-shift_m, -roll)).ok_or_else(no_overlap);
+    let diff = |roll: f64| -> Result<f64, ProfileError> { Ok(left_gap(roll)? - right_gap(roll)?) };
     let (mut lo, mut hi) = (-ROLL_BRACKET_RAD, ROLL_BRACKET_RAD);
     if diff(lo)? >= 0.0 || diff(hi)? <= 0.0 {
         return Err(ProfileError {
-            path: p.wheel_source.clone(),
+            path: left.wheel_source.clone(),
             line: None,
             message: format!(
                 "at shift {:+.2} mm no roll within ±{ROLL_BRACKET_RAD} rad puts both wheels on the rails",
@@ -154,7 +157,7 @@ pub fn solve(p: &Placement, shift_m: f64) -> Result<Pose, ProfileError> {
     Ok(Pose {
         shift_m,
         roll_rad,
-        pivot_z_m: -left(roll_rad)?,
+        pivot_z_m: -left_gap(roll_rad)?,
     })
 }
 
@@ -288,9 +291,14 @@ pub fn contacts(
             ),
         });
     }
+    // NOTE: gaps are measured from the smallest *refined* minimum, not from the global
+    // node's: where two points are nearly level (the onset of two-point contact), the
+    // parabola can put the other one a few nm lower, and a negative gap is one core
+    // refuses.
+    let datum = mins.iter().map(|m| m.g_m).fold(lowest.g_m, f64::min);
     Ok(mins
         .iter()
-        .map(|m| locate(p, m, lowest.g_m, shift_m, roll_rad))
+        .map(|m| locate(p, m, datum, shift_m, roll_rad))
         .collect())
 }
 

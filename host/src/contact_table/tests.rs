@@ -12,11 +12,16 @@ use super::placement::DEFAULT_GAUGE_M;
 use super::*;
 use crate::HostError;
 
-/// The shipped new and worn tables on the default rail, built once.
+/// The shipped new, cone and worn tables on the default rail, built once.
 fn shipped(which: &str) -> &'static BuiltTable {
     static NEW: OnceLock<BuiltTable> = OnceLock::new();
+    static CONE: OnceLock<BuiltTable> = OnceLock::new();
     static WORN: OnceLock<BuiltTable> = OnceLock::new();
-    let cell = if which == "new" { &NEW } else { &WORN };
+    let cell = match which {
+        "new" => &NEW,
+        "cone" => &CONE,
+        _ => &WORN,
+    };
     cell.get_or_init(|| {
         let wheel = Profile::wheel(which).unwrap();
         let rail = Profile::rail("default").unwrap();
@@ -196,7 +201,7 @@ fn flange_contact_is_on_the_shifted_side_and_beyond_the_clearance() {
     // Rigid flange onset between the horizontal clearance and 1 mm (new) / 3 mm (worn,
     // whose tread climbs the rail's gauge shoulder first) beyond it; no flange point at
     // all closer to the centre than the clearance minus 0.5 mm (the gap tolerance).
-    for (which, extra_mm) in [("new", 1.0), ("worn", 3.0)] {
+    for (which, extra_mm) in [("new", 1.0), ("cone", 1.0), ("worn", 3.0)] {
         let t = shipped(which);
         let clearance = t.flangeway_clearance_m.unwrap();
         assert!(
@@ -262,20 +267,138 @@ fn new_wheel_flank_and_gauge_corner_curvatures() {
 
 #[test]
 fn worn_conicity_is_clearly_above_new() {
-    // physics-data.md §5: new 1:20 tread ≈ 0.05 (new ANZR-1 0.1–0.25), worn hollow
-    // 0.3–0.6. railslip's values are regression-checked to ±1 %.
+    // physics-data.md §5: new 1:20 tread ≈ 0.05, new ANZR-1 on AS60 0.1–0.25, worn hollow
+    // 0.3–0.6 [L]. The shipped worn wheel, shaped to meet the rigid-bogie requirement
+    // (`worn_pair_meets_the_rigid_bogie_requirement_continuously`), sits just below that
+    // range, as does the measured hollow-worn wheel on the same rail (0.247). railslip's
+    // values are regression-checked to ±1 %.
+    let cone = shipped("cone").equivalent_conicity;
     let new = shipped("new").equivalent_conicity;
     let worn = shipped("worn").equivalent_conicity;
-    assert!((0.045..=0.15).contains(&new), "new {new}");
-    assert!((0.3..=0.6).contains(&worn), "worn {worn}");
-    assert!(worn > 4.0 * new, "new {new} worn {worn}");
-    assert!(rel_close(new, 0.0513, 0.01), "new {new}");
-    assert!(rel_close(worn, 0.344, 0.01), "worn {worn}");
+    assert!((0.045..=0.06).contains(&cone), "cone {cone}");
+    assert!((0.1..=0.25).contains(&new), "new {new}");
+    assert!((0.25..=0.6).contains(&worn), "worn {worn}");
+    assert!(worn > 4.0 * cone, "cone {cone} worn {worn}");
+    assert!(rel_close(cone, 0.0513, 0.01), "cone {cone}");
+    assert!(rel_close(new, NEW_CONICITY, 0.01), "new {new}");
+    assert!(rel_close(worn, WORN_CONICITY, 0.01), "worn {worn}");
+}
+
+/// The shipped worn-shape new wheel's equivalent conicity on the default rail (3 mm).
+const NEW_CONICITY: f64 = 0.1669;
+/// The shipped worn wheel's equivalent conicity on the default rail (3 mm).
+const WORN_CONICITY: f64 = 0.266;
+
+/// The rigid-bogie requirement on R 240 m and where `t` meets it, the `outer` rail high.
+fn rigid_bogie(t: &BuiltTable, outer: Side) -> (f64, curving::Reach) {
+    let b = curving::RigidBogie::for_table(t, outer, curving::PAPER_RADIUS_M).unwrap();
+    let req = b.required_m();
+    (req, curving::reach(t, outer, req))
+}
+
+#[test]
+fn worn_pair_meets_the_rigid_bogie_requirement_continuously() {
+    // Issue 14: the worn pair must reach Δr_req = 2·r0·(b0 + (C22/C11)·l²/b0)/R on R 240 m
+    // on the tread, with no jump of the contact and no flange or second point, before the
+    // flange root (criterion: `curving` module docs, fixed before the check). The issue
+    // quotes 5.8–6.4 mm for a coned tread; C22/C11 of the worn tread's flatter ellipse
+    // gives less, 5.0–6.5 mm is accepted as the requirement's own sanity range.
+    let t = shipped("worn");
+    for outer in Side::BOTH {
+        let (req, reach) = rigid_bogie(t, outer);
+        assert!(
+            (5.0e-3..6.5e-3).contains(&req),
+            "{outer}: requirement {req}"
+        );
+        match reach {
+            curving::Reach::Reached { shift_m } => {
+                let clearance = t.flangeway_clearance_m.unwrap();
+                assert!(
+                    shift_m.abs() > clearance,
+                    "{outer}: reached at {shift_m}, inside the clearance {clearance}"
+                );
+            }
+            other => panic!("{outer}: requirement {req} m not met: {other:?}"),
+        }
+    }
+}
+
+/// The measured pair: the CONTACT testbank's hollow-worn wheel on its averaged low rail
+/// (left) and high rail (right), i.e. a left-hand curve, placed as railslip places every
+/// profile (1 065 mm gauge, 989 mm back-to-back, 1:20).
+fn measured_pair() -> BuiltTable {
+    let wheel = Profile::wheel("measured-worn").unwrap();
+    let low = Profile::rail("measured-low").unwrap();
+    let high = Profile::rail("measured-high").unwrap();
+    build_per_rail(&wheel, &low, &high, &TableOptions::default()).unwrap()
+}
+
+#[test]
+#[ignore = "not met: the measured hollow-worn wheel on the measured rails gives |dr| < 0.5 mm \
+            on the tread and meets the flange at -9 mm (host/profiles/README.md)"]
+fn measured_worn_pair_meets_the_rigid_bogie_requirement() {
+    let t = measured_pair();
+    let (req, reach) = rigid_bogie(&t, Side::Right);
+    assert!(
+        matches!(reach, curving::Reach::Reached { .. }),
+        "requirement {req} m: {reach:?}"
+    );
+}
+
+#[test]
+fn measured_profiles_are_read_and_placed() {
+    // The shipped measured files parse through the envelope into monotone profiles that
+    // cover the contact over the whole ±20 mm grid, on a left-hand curve's rails.
+    let t = measured_pair();
+    assert_ne!(t.rail_source, t.right_rail_source);
+    let [l, r] = t.flangeway_clearance_per_side_m.map(Option::unwrap);
+    // The worn flange is thinner than the shipped ones: 8–11 mm of clearance per side.
+    assert!(
+        (0.008..0.011).contains(&l) && (0.008..0.011).contains(&r),
+        "{l} {r}"
+    );
+    assert_eq!(t.flangeway_clearance_m, Some(l.min(r)));
+    for p in ["measured-high", "measured-low"] {
+        let rail = Profile::rail(p).unwrap();
+        assert!(rail.y_m.windows(2).all(|w| w[1] > w[0]), "{p}");
+        // The gauge side reaches the gauge depth (14 mm) below the top.
+        let top = rail.z_m.iter().fold(f64::MIN, |a, &b| a.max(b));
+        assert!(rail.z_m[0] < top - 0.014, "{p}: {}", rail.z_m[0]);
+    }
+}
+
+#[test]
+fn one_profile_per_rail_is_the_mirror_of_the_swapped_pair() {
+    // Swapping the rails mirrors the table: left at +s of (A, B) is right at −s of (B, A),
+    // to the bit, because each side is computed in its own mirrored frame.
+    let wheel = Profile::wheel("worn").unwrap();
+    let a = Profile::rail("default").unwrap();
+    let b = Profile::rail("measured-high").unwrap();
+    let ab = build_per_rail(&wheel, &a, &b, &TableOptions::default()).unwrap();
+    let ba = build_per_rail(&wheel, &b, &a, &TableOptions::default()).unwrap();
+    for i in 0..LEN {
+        assert_eq!(ab.left[i], ba.right[LEN - 1 - i], "node {i}");
+        assert_eq!(
+            ab.pose[i].roll_rad,
+            -ba.pose[LEN - 1 - i].roll_rad,
+            "node {i}"
+        );
+    }
+    assert_eq!(
+        ab.flangeway_clearance_per_side_m,
+        [
+            ba.flangeway_clearance_per_side_m[1],
+            ba.flangeway_clearance_per_side_m[0]
+        ]
+    );
+    // And one profile on both rails is `build`, to the bit.
+    let same = build_per_rail(&wheel, &a, &a, &TableOptions::default()).unwrap();
+    assert_eq!(&same, shipped("worn"));
 }
 
 #[test]
 fn core_accepts_the_tables_and_looks_up_the_nodes() {
-    for which in ["new", "worn"] {
+    for which in ["new", "cone", "worn"] {
         let t = shipped(which);
         let core = t.to_core().unwrap();
         assert_eq!(core.grid(), ShiftGrid::DEFAULT);
@@ -296,7 +419,7 @@ fn upright_rail_moves_the_contact_onto_the_shoulder() {
     // An upright rail under a 1:20 cone: the contact moves to where the rail slopes 1:20,
     // past the R300 crown (±10 mm) onto the R80 shoulder: rail curvature 1/0.08 ± 2 %, and
     // λ_eq = 0.05·(1 + 0.08·0.05/b) ± 0.5 %.
-    let wheel = Profile::wheel("new").unwrap();
+    let wheel = Profile::wheel("cone").unwrap();
     let rail = Profile::rail("default").unwrap();
     let upright = TableOptions {
         wheelset: Wheelset {

@@ -337,12 +337,11 @@ impl Scenario {
             spec::toml_string(&self.description)
         ));
         for k in &KEYS {
-            out.push_str(&format!(
-                "{} = {}  # {}\n",
-                k.name,
-                self.spec.toml_value(k.name),
-                k.doc
-            ));
+            let value = self.spec.toml_value(k.name);
+            if value.is_empty() {
+                continue;
+            }
+            out.push_str(&format!("{} = {}  # {}\n", k.name, value, k.doc));
         }
         out.push_str(
             "\n# Any model parameter by its dotted path; `railslip scenarios --keys` lists them.\n[model]\n",
@@ -362,9 +361,14 @@ impl Scenario {
     pub fn build(&self) -> Result<Box<dyn Plant>, HostError> {
         let wheel = Profile::wheel(&self.spec.wheel_profile)
             .map_err(|e| self.error_at("wheel_profile", e.to_string()))?;
-        let rail = Profile::rail(&self.spec.rail_profile)
-            .map_err(|e| self.error_at("rail_profile", e.to_string()))?;
-        let table = contact_table::build(&wheel, &rail, &TableOptions::default())
+        let [(left_key, left_spec), (right_key, right_spec)] = self.spec.rail_profiles();
+        let left = Profile::rail(left_spec).map_err(|e| self.error_at(left_key, e.to_string()))?;
+        let right = if right_spec == left_spec {
+            left.clone()
+        } else {
+            Profile::rail(right_spec).map_err(|e| self.error_at(right_key, e.to_string()))?
+        };
+        let table = contact_table::build_per_rail(&wheel, &left, &right, &TableOptions::default())
             .map_err(|e| self.error_at("wheel_profile", e.to_string()))?
             .to_core()
             .map_err(|e| self.error_at("wheel_profile", format!("{e:?}")))?;

@@ -42,10 +42,18 @@ pub struct Spec {
     pub mu_s: f64,
     /// Kinetic friction coefficient μk.
     pub mu_k: f64,
-    /// Wheel profile: `new`, `worn` or a profile file.
+    /// Wheel profile: a built-in name (`new`, `cone`, `worn`, `measured-worn`) or a
+    /// profile file.
     pub wheel_profile: String,
-    /// Rail profile: `default` or a profile file.
+    /// Rail profile of both rails: a built-in name (`default`, `measured-high`,
+    /// `measured-low`) or a profile file.
     pub rail_profile: String,
+    /// Profile of the high (outer) rail instead of `rail_profile`; `None`: `rail_profile`.
+    /// Which track side is high follows `direction` (a left-hand curve's high rail is the
+    /// right rail).
+    pub rail_profile_high: Option<String>,
+    /// Profile of the low (inner) rail instead of `rail_profile`; `None`: `rail_profile`.
+    pub rail_profile_low: Option<String>,
     /// Time step h, s.
     pub step_s: f64,
     /// Fourier modes per rail field.
@@ -81,9 +89,29 @@ impl Spec {
             mu_k: 0.22,
             wheel_profile: "new".into(),
             rail_profile: "default".into(),
+            rail_profile_high: None,
+            rail_profile_low: None,
             step_s: SCENARIO_STEP_S,
             modes: SCENARIO_MODES,
             load: Load::Loaded,
+        }
+    }
+
+    /// The rail profiles (left, right) with the keys that name them, for the curve's
+    /// direction: the high rail is the right rail of a left-hand curve and the left rail of
+    /// a right-hand one.
+    pub fn rail_profiles(&self) -> [(&'static str, &str); 2] {
+        let high = match &self.rail_profile_high {
+            Some(p) => ("rail_profile_high", p.as_str()),
+            None => ("rail_profile", self.rail_profile.as_str()),
+        };
+        let low = match &self.rail_profile_low {
+            Some(p) => ("rail_profile_low", p.as_str()),
+            None => ("rail_profile", self.rail_profile.as_str()),
+        };
+        match self.direction {
+            CurveDirection::Left => [low, high],
+            CurveDirection::Right => [high, low],
         }
     }
 
@@ -154,7 +182,7 @@ const fn num(name: &'static str, min: f64, min_open: bool, max: f64, doc: &'stat
 }
 
 /// Every scenario key, in the order `to_toml` writes them.
-pub const KEYS: [Key; 15] = [
+pub const KEYS: [Key; 17] = [
     num(
         "speed_kmh",
         3.6e-5,
@@ -214,12 +242,22 @@ pub const KEYS: [Key; 15] = [
     Key {
         name: "wheel_profile",
         kind: Kind::Text(&[]),
-        doc: "wheel profile: new, worn or a profile file",
+        doc: "wheel profile: new (worn shape), cone (1:20), worn, measured-worn or a profile file",
     },
     Key {
         name: "rail_profile",
         kind: Kind::Text(&[]),
-        doc: "rail profile: default or a profile file",
+        doc: "profile of both rails: default, measured-high, measured-low or a profile file",
+    },
+    Key {
+        name: "rail_profile_high",
+        kind: Kind::Text(&[]),
+        doc: "profile of the high (outer) rail instead of rail_profile (default: rail_profile)",
+    },
+    Key {
+        name: "rail_profile_low",
+        kind: Kind::Text(&[]),
+        doc: "profile of the low (inner) rail instead of rail_profile (default: rail_profile)",
     },
     num(
         "step_s",
@@ -324,6 +362,8 @@ impl Spec {
             "mu_k" => self.mu_k = n(value),
             "wheel_profile" => self.wheel_profile = t(value),
             "rail_profile" => self.rail_profile = t(value),
+            "rail_profile_high" => self.rail_profile_high = Some(t(value)),
+            "rail_profile_low" => self.rail_profile_low = Some(t(value)),
             "step_s" => self.step_s = n(value),
             "modes" => self.modes = n(value) as usize,
             "load" => {
@@ -357,6 +397,10 @@ impl Spec {
             "mu_k" => f(self.mu_k),
             "wheel_profile" => s(&self.wheel_profile),
             "rail_profile" => s(&self.rail_profile),
+            // NOTE: empty when unset, and to_toml leaves such keys out, so a scenario that
+            // does not name them prints as before.
+            "rail_profile_high" => self.rail_profile_high.as_deref().map(s).unwrap_or_default(),
+            "rail_profile_low" => self.rail_profile_low.as_deref().map(s).unwrap_or_default(),
             "step_s" => f(self.step_s),
             "modes" => self.modes.to_string(),
             "load" => s(match self.load {

@@ -76,3 +76,44 @@ fn unknown_builtin_names_the_nearest() {
     assert!(e.contains("unknown scenario"), "{e}");
     assert!(e.contains("paper-240m"), "{e}");
 }
+
+#[test]
+fn a_profile_per_rail_follows_the_curve_and_names_its_key() {
+    // Left-hand curve (the default): the high rail is the right one.
+    let s = Scenario::parse("rail_profile_high = \"measured-high\"\n", "r.toml").unwrap();
+    assert_eq!(
+        s.spec.rail_profiles(),
+        [
+            ("rail_profile", "default"),
+            ("rail_profile_high", "measured-high")
+        ]
+    );
+    let s = Scenario::parse(
+        "direction = \"right\"\nrail_profile = \"measured-low\"\nrail_profile_high = \"default\"\n",
+        "r.toml",
+    )
+    .unwrap();
+    assert_eq!(
+        s.spec.rail_profiles(),
+        [
+            ("rail_profile_high", "default"),
+            ("rail_profile", "measured-low")
+        ]
+    );
+    let back = Scenario::parse(&s.to_toml(), "x.toml").unwrap();
+    assert_eq!(back.spec, s.spec);
+    // A profile that cannot be read is refused naming the key and its line.
+    let s = Scenario::parse(
+        "speed_kmh = 50.0\nrail_profile_low = \"/nonexistent/low.ban\"\n",
+        "bad.toml",
+    )
+    .unwrap();
+    let e = match s.build() {
+        Err(crate::HostError::Scenario(e)) => e,
+        Err(e) => panic!("{e}"),
+        Ok(_) => panic!("built"),
+    };
+    assert_eq!(e.key.as_deref(), Some("rail_profile_low"), "{e}");
+    assert_eq!(e.line, Some(2), "{e}");
+    assert!(e.message.contains("/nonexistent/low.ban"), "{e}");
+}
