@@ -41,7 +41,7 @@ fn new_wheel_text() -> String {
 
 #[test]
 fn json_has_the_conicity_and_the_table_arrays() {
-    let v = railslip_json(&["contact", "table", "--wheel", "new", "--rail", "default"]);
+    let v = railslip_json(&["contact", "table", "--wheel", "cone", "--rail", "default"]);
     // The new 1:20 wheel on the 1:20-inclined R300 crown: 0.05·(1 + R·λ/b) = 0.0513, ±1 %.
     let lambda = v["equivalent_conicity"].as_f64().unwrap();
     assert!((lambda - 0.0513).abs() < 0.0005, "{lambda}");
@@ -141,7 +141,7 @@ fn tables_are_mirror_symmetric() {
 #[test]
 fn worn_conicity_is_clearly_above_new() {
     // physics-data.md §5: new 1:20 ≈ 0.05; worn hollow 0.3–0.6.
-    let new = railslip_json(&["contact", "table", "--wheel", "new"])["equivalent_conicity"]
+    let new = railslip_json(&["contact", "table", "--wheel", "cone"])["equivalent_conicity"]
         .as_f64()
         .unwrap();
     let worn = railslip_json(&["contact", "table", "--wheel", "worn"])["equivalent_conicity"]
@@ -174,12 +174,12 @@ fn user_files_give_the_same_table_as_the_built_ins() {
 fn gauge_and_inclination_options_change_the_table() {
     // A wider gauge (1067 mm) with the same back-to-back (989 mm) opens the flangeway by
     // 1 mm per side: the rigid flange onset moves out by 1.0 ± 0.25 mm.
-    let base = railslip_json(&["contact", "table", "--wheel", "new"]);
+    let base = railslip_json(&["contact", "table", "--wheel", "cone"]);
     let wide = railslip_json(&[
         "contact",
         "table",
         "--wheel",
-        "new",
+        "cone",
         "--gauge",
         "1.067",
         "--back-to-back",
@@ -193,7 +193,7 @@ fn gauge_and_inclination_options_change_the_table() {
         "contact",
         "table",
         "--wheel",
-        "new",
+        "cone",
         "--rail-inclination",
         "0",
     ]);
@@ -209,7 +209,7 @@ fn gauge_and_inclination_options_change_the_table() {
 
 #[test]
 fn human_output_summarises() {
-    let out = railslip(&["contact", "table", "--wheel", "new"]);
+    let out = railslip(&["contact", "table", "--wheel", "cone"]);
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(text.contains("equivalent conicity      0.0513"), "{text}");

@@ -223,6 +223,10 @@ fn open_end_faces(mut pts: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     pts
 }
 
+/// The resolution of the profile text format ([`to_text`](super::profile::to_text) writes
+/// six decimals), mm.
+const RESOLUTION_MM: f64 = 1e-6;
+
 /// The envelope seen from the other body (see the [module docs](self)): from the highest
 /// point outwards, keeping only points strictly farther out in y than all kept before them.
 /// The result is strictly increasing in y. Empty input gives empty output.
@@ -241,16 +245,18 @@ pub fn envelope(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
     else {
         return Vec::new();
     };
+    // NOTE: "farther out" means by more than the profile format's resolution (1e-6 mm), so
+    // that the points survive being written and read back as a profile.
     let mut before: Vec<(f64, f64)> = Vec::new();
     for &p in pts[..crest].iter().rev() {
-        if p.0 < before.last().map_or(pts[crest].0, |q| q.0) {
+        if p.0 < before.last().map_or(pts[crest].0, |q| q.0) - RESOLUTION_MM {
             before.push(p);
         }
     }
     let mut out: Vec<(f64, f64)> = before.into_iter().rev().collect();
     out.push(pts[crest]);
     for &p in &pts[crest + 1..] {
-        if out.last().is_none_or(|q| p.0 > q.0) {
+        if out.last().is_none_or(|q| p.0 > q.0 + RESOLUTION_MM) {
             out.push(p);
         }
     }

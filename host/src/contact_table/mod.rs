@@ -12,11 +12,18 @@
 //!    points, and convert to core's [`ContactTable`](railslip_core::contact::table::ContactTable);
 //! 5. [`conicity`]: the equivalent conicity by harmonic linearisation.
 //!
-//! [`construct`] generates the shipped profiles in `host/profiles/`.
+//! [`construct`] generates the shipped profiles in `host/profiles/`; [`measured`] reads
+//! measured-profile files (MiniProf, CONTACT); [`curving`] states the rolling-radius
+//! difference a rigid bogie needs and where a table reaches it.
+//!
+//! Each rail may have its own profile ([`build_per_rail`]): the two wheel–rail placements
+//! are built separately, and the rigid pose couples them. With one profile for both rails
+//! ([`build`]) the table is mirror-symmetric to the bit.
 //!
 //! # Profile file format
 //!
-//! Plain text, one point per line: two whitespace-separated numbers, the lateral
+//! Besides the measured formats of [`measured`], recognised by their content: plain text,
+//! one point per line, two whitespace-separated numbers, the lateral
 //! coordinate y and the vertical coordinate z, both in **millimetres**. `#` starts a
 //! comment that runs to the end of the line; blank lines are ignored. The reader is
 //! strict: a line with one column or three, a token that is not a number, NaN or an
