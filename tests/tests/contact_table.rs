@@ -140,7 +140,8 @@ fn tables_are_mirror_symmetric() {
 
 #[test]
 fn worn_conicity_is_clearly_above_new() {
-    // physics-data.md §5: new 1:20 ≈ 0.05; worn hollow 0.3–0.6.
+    // physics-data.md §5: new 1:20 ≈ 0.05; worn hollow 0.3–0.6 [L]; the shipped worn wheel,
+    // shaped to meet the rigid-bogie requirement, gives 0.266 (host/profiles/README.md).
     let new = railslip_json(&["contact", "table", "--wheel", "cone"])["equivalent_conicity"]
         .as_f64()
         .unwrap();
@@ -148,7 +149,7 @@ fn worn_conicity_is_clearly_above_new() {
         .as_f64()
         .unwrap();
     assert!((0.045..=0.15).contains(&new), "{new}");
-    assert!((0.3..=0.6).contains(&worn), "{worn}");
+    assert!((0.25..=0.6).contains(&worn), "{worn}");
     assert!(worn > 4.0 * new, "new {new} worn {worn}");
 }
 
