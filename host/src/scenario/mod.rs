@@ -347,12 +347,11 @@ impl Scenario {
             spec::toml_string(&self.description)
         ));
         for k in &KEYS {
-            out.push_str(&format!(
-                "{} = {}  # {}\n",
-                k.name,
-                self.spec.toml_value(k.name),
-                k.doc
-            ));
+            let value = self.spec.toml_value(k.name);
+            if value.is_empty() {
+                continue;
+            }
+            out.push_str(&format!("{} = {}  # {}\n", k.name, value, k.doc));
         }
         out.push_str(
             "\n# Any model parameter by its dotted path; `railslip scenarios --keys` lists them.\n[model]\n",
@@ -383,12 +382,17 @@ impl Scenario {
     pub fn contact_table(&self) -> Result<ContactTable, HostError> {
         let wheel = Profile::wheel(&self.spec.wheel_profile)
             .map_err(|e| self.error_at("wheel_profile", e.to_string()))?;
-        let rail = Profile::rail(&self.spec.rail_profile)
-            .map_err(|e| self.error_at("rail_profile", e.to_string()))?;
+        let [(left_key, left_spec), (right_key, right_spec)] = self.spec.rail_profiles();
+        let left = Profile::rail(left_spec).map_err(|e| self.error_at(left_key, e.to_string()))?;
+        let right = if right_spec == left_spec {
+            left.clone()
+        } else {
+            Profile::rail(right_spec).map_err(|e| self.error_at(right_key, e.to_string()))?
+        };
         let options = TableOptions::default();
-        let key = contact_table::cache::key(&wheel, &[&rail], &options);
+        let key = contact_table::cache::key(&wheel, &[&left, &right], &options);
         contact_table::cache::cached(&key, || {
-            contact_table::build(&wheel, &rail, &options)
+            contact_table::build_per_rail(&wheel, &left, &right, &options)
                 .map_err(|e| self.error_at("wheel_profile", e.to_string()))?
                 .to_core()
                 .map_err(|e| self.error_at("wheel_profile", format!("{e:?}")).into())
