@@ -14,18 +14,22 @@ fn point(base: &Scenario, r: Resolution) -> Point {
         .with("modes", &r.modes.to_string())
         .and_then(|s| s.with("step_s", &format!("{:e}", r.step_s)))
         .expect("resolution");
-    let summary = simulate(&s, RunOptions::default(), &mut |_| {})
-        .expect("run")
-        .summary;
+    // NOTE: a resolution the stability check refuses is a point the study skips, as
+    // `railslip converge` lists it.
+    let outcome = simulate(&s, RunOptions::default(), &mut |_| {})
+        .map(|r| r.summary)
+        .map_err(|e| e.to_string());
     Point {
         resolution: r,
-        outcome: Ok(summary),
+        outcome,
         track: None,
     }
 }
 
-/// The built-in default of `name` and its refinements: twice the modes, half the step.
-fn default_and_refinements(name: &str) -> [Resolution; 3] {
+/// The built-in default of `name` and its refinements: twice the modes, half the step, and
+/// twice the modes at half the step, which is the modes refinement where the stability
+/// check refuses twice the modes at the default step (`railslip::converge::assess`).
+fn default_and_refinements(name: &str) -> [Resolution; 4] {
     let base = Scenario::resolve(name).expect("built-in");
     let default = Resolution {
         modes: base.spec.modes,
@@ -39,6 +43,10 @@ fn default_and_refinements(name: &str) -> [Resolution; 3] {
         },
         Resolution {
             modes: default.modes,
+            step_s: 0.5 * default.step_s,
+        },
+        Resolution {
+            modes: 2 * default.modes,
             step_s: 0.5 * default.step_s,
         },
     ]
@@ -68,7 +76,7 @@ fn runs(name: &str, resolutions: &[Resolution]) -> Vec<Point> {
 /// Halving the step changes no wheel's stick → slip onsets per metre by more than 5 % (or
 /// one onset per 200 m, for the wheels that barely slip).
 fn onsets_converge_under_step_halving(name: &str) {
-    let [default, _, half_step] = default_and_refinements(name);
+    let [default, _, half_step, _] = default_and_refinements(name);
     let points = runs(name, &[default, half_step]);
     let (coarse, fine) = (
         points[0].outcome.as_ref().expect("default run"),

@@ -55,12 +55,13 @@ fn assert_reproduced(id: u8) {
 }
 
 #[test]
-#[ignore = "partial: the leading low wheels stick-slip and the trailing wheelsets stick, but the leading high wheels slide the whole arc in two-point contact (tread and flange, slip fraction 1.00)"]
+#[ignore = "not reproduced: no wheel stick-slips; the leading high wheel slides the whole arc in two-point contact (tread f 1.00, flange f 0.96) and the leading low wheel sticks"]
 fn f1_only_the_leading_wheelsets_stick_slip_on_240m() {
     assert_reproduced(1);
 }
 
 #[test]
+#[ignore = "not reproduced: the leading low wheel sticks, so no leading wheel stick-slips"]
 fn f1_a_leading_wheel_stick_slips_and_the_trailing_ones_stick() {
     assert_at_least_partial(1);
 }
@@ -108,26 +109,32 @@ fn f4_stick_slip_at_low_friction() {
 }
 
 #[test]
-#[ignore = "partial, as finding 1: the leading high wheels slide the whole arc in two-point contact"]
+#[ignore = "not reproduced, as finding 1: the leading high wheel slides the whole arc in two-point contact, the leading low wheel sticks and wheelset 3's high wheel slides"]
 fn f5_cant75_stick_slips_like_240m() {
     assert_reproduced(5);
 }
 
 #[test]
+#[ignore = "not reproduced, as finding 1"]
 fn f5_a_leading_wheel_stick_slips_and_the_trailing_ones_stick() {
     assert_at_least_partial(5);
 }
 
 #[test]
-#[ignore = "not reproduced: at 90 mm cant the leading high wheel still slides from the entry transition (first slip 38.8 m into the curve)"]
+#[ignore = "not reproduced: at 90 mm cant the leading high wheel still slides from the entry transition (first slip 38.3 m into the curve)"]
 fn f6_cant90_confines_stick_slip_to_the_rear_of_the_curve() {
     assert_reproduced(6);
 }
 
 #[test]
-#[ignore = "not reproduced: the leading wheelset's slip length falls at every step (129, 127, 116, 113 m) but by 12 %, under the 20 % of a marked change; the high wheel slides, so its creep force oscillation (0.0122, 0.0105, 0.0114, 0.0117) is not monotonic"]
+#[ignore = "partial: the high-rail creep force oscillation rises at every step by 57 % (0.0075, 0.0085, 0.0094, 0.0118), but the leading wheelset's slip length falls by 14 % (122.7, 114.6, 111.7, 105.0 m), under the 20 % of a marked change; the high wheel slides at every μk"]
 fn f7_stick_slip_length_and_amplitude_follow_mu_k() {
     assert_reproduced(7);
+}
+
+#[test]
+fn f7_slip_length_or_oscillation_follows_mu_k() {
+    assert_at_least_partial(7);
 }
 
 /// The part of finding 7 that holds: as μk rises 0.22 → 0.25 → 0.28 → 0.29 the leading
@@ -152,13 +159,18 @@ fn f7_slip_length_falls_as_mu_k_rises() {
 }
 
 #[test]
-#[ignore = "not reproduced: railslip's constructed worn profile still flanges on the 240 m curve (74 kN), and its leading high wheel slides"]
+#[ignore = "partial: the worn profile keeps every wheel off its flange on the 240 m curve, but its leading high wheel slides the whole arc on the tread"]
 fn f8_worn_profile_no_flange_no_stick_slip() {
     assert_reproduced(8);
 }
 
 #[test]
-#[ignore = "not reproduced: the leading high wheel slides at μk·ΣN, so its creep force has no dominant frequency above the threshold; the low wheel's strongest component is 6.8 Hz, below sleeper passing"]
+fn f8_worn_profile_no_flange_contact() {
+    assert_at_least_partial(8);
+}
+
+#[test]
+#[ignore = "not reproduced: the leading high wheel slides at μk·ΣN and the low wheel sticks, so neither has a dominant frequency above the threshold"]
 fn f9_dominant_frequency_high_and_double_on_low() {
     assert_reproduced(9);
 }

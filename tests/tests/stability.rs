@@ -125,3 +125,35 @@ fn extreme_low_speed_is_refused_not_diverged() {
         other => panic!("expected a refusal, got {other:?}"),
     }
 }
+
+/// The Hertz contact on the rail's modal mass: a step above its limit is refused as that
+/// term, and the largest stable step it names is accepted. The limit is taken at the
+/// stiffest point of the table (on the worn-shape wheel, a flange point), so a run whose
+/// wheel climbs onto its flange stays inside it: at 256 modes and 5e-5 s, which the
+/// tread's constant at the centre accepted, the paper's 240 m case rang on the leading
+/// high wheel's flange (peak 211 kN against 137 kN at half the step).
+#[test]
+fn hertz_on_the_rail_is_refused_above_its_limit_at_the_stiffest_point() {
+    let base = SimParams::paper_240m();
+    let p = SimParams {
+        step_s: 1.5e-4,
+        ..base
+    };
+    match PaperSim::new(p, &table()).map(|_| ()) {
+        Err(ConfigError::StepTooLarge {
+            term,
+            largest_step_s,
+            ..
+        }) => {
+            assert_eq!(term, ExplicitTerm::HertzOnRail);
+            // 32 modes: the limit sits between the firmware's 1e-4 s and 1.5e-4 s.
+            assert!((1e-4..1.5e-4).contains(&largest_step_s), "{largest_step_s}");
+            let q = SimParams {
+                step_s: 0.99 * largest_step_s,
+                ..base
+            };
+            assert!(PaperSim::new(q, &table()).is_ok());
+        }
+        other => panic!("expected StepTooLarge, got {other:?}"),
+    }
+}

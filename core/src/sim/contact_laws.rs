@@ -125,6 +125,19 @@ impl ContactLaws {
         Ok(Self { laws })
     }
 
+    /// The smallest Hertz approach constant G of any point of any node, m/N^{2/3}: the
+    /// stiffest contact the table can put under a wheel (a flange point, on a worn-shape
+    /// profile, is several times stiffer than the tread at the centre).
+    pub fn stiffest_approach_m_per_n23(&self) -> f64 {
+        self.laws
+            .iter()
+            .flatten()
+            .flatten()
+            .map(|l| l.approach_m_per_n23)
+            .filter(|&g| g > 0.0)
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// The laws of `side`'s two points at node interval `i` and fraction `t`, as returned
     /// by [`ContactTable::locate`].
     pub fn at(&self, side: Side, i: usize, t: f64) -> [PointLaw; 2] {

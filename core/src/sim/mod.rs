@@ -315,15 +315,16 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
     /// ρ of a wheel's Hertz contact against the rail's effective modal mass at a point,
     /// ρA·L_w/MODES (the mass one mode's half-wave carries), at twice the largest static
     /// wheel load (the dynamic peaks of the paper's curves, flange contact on the 240 m
-    /// curve, stay below it): ρ = (h·ω)²/4.
+    /// curve, stay below it) on the stiffest point of the table (the tread's Hertz constant
+    /// at the centre would pass steps at which a flange contact rings): ρ = (h·ω)²/4.
     fn hertz_on_rail_ratio(&self) -> TermRatio {
         let h = self.params.step_s;
         let rail = &self.params.track.rail;
         let window_m = self.track.window_length_m();
         let rail_mass_kg = rail.density_kg_m3 * rail.area_m2 * window_m / MODES as f64;
         let peak_load_n = 2.0 * self.static_load_n.iter().fold(0.0_f64, |m, &x| m.max(x));
-        let k = self.laws.at(Side::Left, crate::contact::table::CENTRE, 0.0)[0];
-        let stiffness = 1.5 * libm::cbrt(peak_load_n) / k.approach_m_per_n23;
+        let g = self.laws.stiffest_approach_m_per_n23();
+        let stiffness = 1.5 * libm::cbrt(peak_load_n) / g;
         let h_omega = h * libm::sqrt(stiffness / rail_mass_kg);
         let ratio = 0.25 * h_omega * h_omega;
         TermRatio {
