@@ -1,8 +1,8 @@
 //! The default resolution against its refinements — twice the modes, half the step — on
 //! the paper's 240 m and 420 m cases: every per-wheel quantity `run` reports within the
 //! study's tolerances (`host/src/converge`), and no wheel's slip onsets per metre moved by
-//! more than 5 % by halving the step. Neither case is converged at the default by the
-//! first criterion today; those tests are ignored with the values that miss.
+//! more than 5 % by halving the step. paper-420m is converged at the default; paper-240m
+//! misses by one value, and its test is ignored with it.
 
 use railslip::converge::{Point, Resolution, assess};
 use railslip::run::{RunOptions, simulate};
@@ -107,25 +107,19 @@ fn default_is_converged(name: &str) {
     );
 }
 
-/// Not converged at the default: against 256 @ 5e-5, 29 of 104 values differ (the low
-/// wheels' slip distance and cycles by 30–70 %, the trailing wheelsets' margins and peak
-/// creep force factors, wheelset 3 low's dominant frequency 20.3 against 6.7 Hz); against
-/// 128 @ 2.5e-5, 10 (low-rail onsets and cycles by 3–5 %, trailing flange peaks). No
-/// resolution up to 256 @ 2.5e-5 is converged: 256 @ 5e-5 and 256 @ 2.5e-5 differ on 30
-/// values. The trailing wheelsets run within 0.01–0.1 of saturation, and whether they touch
-/// it changes with the resolution (README, "Resolution and convergence"). Run with
+/// Not converged at the default by one value of 104: wheelset 2's high wheel's peak creep
+/// force factor, 0.1972 against 0.2021 at 256 modes and 2.5e-5 s (2.5 %, over the 2 %
+/// tolerance and its 0.0025 floor). Against 128 @ 2.5e-5 every value agrees; 256 @ 5e-5 is
+/// refused by the stability check, so the modes refinement is 256 @ 2.5e-5. Run with
 /// `--ignored` to see the study's table.
 #[test]
-#[ignore = "paper-240m is not converged at the default resolution (see the doc comment)"]
+#[ignore = "paper-240m misses by one value of 104 at the default (see the doc comment)"]
 fn paper_240m_default_is_converged() {
     default_is_converged("paper-240m");
 }
 
-/// Not converged at the default by one value of 104: wheelset 4's high wheel's minimum
-/// saturation margin, 0.0923 against 0.0964 at 256 modes (4.4 %, over the 2 % tolerance
-/// and its 0.0025 floor). 128 @ 2.5e-5 agrees with 256 @ 2.5e-5 on every value.
+/// Every value of 104 agrees with 128 @ 2.5e-5 and with 256 @ 2.5e-5.
 #[test]
-#[ignore = "paper-420m misses by one value of 104 at the default (see the doc comment)"]
 fn paper_420m_default_is_converged() {
     default_is_converged("paper-420m");
 }
@@ -133,4 +127,9 @@ fn paper_420m_default_is_converged() {
 #[test]
 fn paper_420m_onsets_converge_under_step_halving() {
     onsets_converge_under_step_halving("paper-420m");
+}
+
+#[test]
+fn paper_240m_onsets_converge_under_step_halving() {
+    onsets_converge_under_step_halving("paper-240m");
 }

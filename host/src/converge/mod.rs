@@ -21,8 +21,8 @@
 //! a floor per quantity, below which a difference is not meaningful against the quantity's
 //! own resolution: 1 % of the wheel load in creep force factor units for the amplitudes and
 //! margins is half the spectrum's dominance threshold (`analysis::DOMINANCE_THRESHOLD`);
-//! 0.5 m of slip distance is 0.25 % of the 200 m curve; 1 kN of flange force is 1 % of a
-//! typical flange load; 0.01 of arc slip fraction is under 1 m of the 90 m arc body, and
+//! 0.5 m of slip distance is 0.25 % of the 200 m curve; 0.005 onsets per metre is one
+//! onset on it; 1 kN of flange force is 1 % of a typical flange load; 0.01 of arc slip fraction is under 1 m of the 90 m arc body, and
 //! 0.005 cycles per sleeper bay is under one cycle in it. A dominant frequency present in
 //! one and absent in the other never agrees, and neither does a wheel verdict
 //! (`stick`, `stick_slip`, `sliding`) that differs.
@@ -74,9 +74,15 @@ impl Tolerance {
     /// Whether `a` and `b` agree.
     pub fn agrees(&self, a: f64, b: f64) -> bool {
         let d = (a - b).abs();
-        d <= self.rel * a.abs().max(b.abs()) || d <= self.abs
+        // NOTE: a difference of exactly the floor agrees, and "exactly" allows for rounding
+        // in how the value was measured: one onset over a curve whose sampled length is
+        // 200 m less 1e-9 m is 0.005 onsets per metre plus 2e-14.
+        d <= self.rel * a.abs().max(b.abs()) || d <= self.abs * (1.0 + FLOOR_ROUNDING)
     }
 }
+
+/// The relative rounding allowed on an absolute floor (dimensionless).
+const FLOOR_ROUNDING: f64 = 1e-9;
 
 /// The quantities compared, per wheel, with their tolerances.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -553,6 +559,16 @@ mod tests {
         assert!(!t.agrees(100.0, 102.1));
         assert!(t.agrees(0.0, 0.5));
         assert!(!t.agrees(0.0, 0.51));
+    }
+
+    /// One onset on a curve whose measured length falls short of 200 m by rounding is the
+    /// floor of onsets per metre, and agrees with none; two do not.
+    #[test]
+    fn one_onset_on_the_curve_is_within_the_floor() {
+        let t = Quantity::OnsetsPerM.tolerance();
+        let length_m = 200.0 - 1e-9;
+        assert!(t.agrees(0.0, 1.0 / length_m));
+        assert!(!t.agrees(0.0, 2.0 / length_m));
     }
 
     /// A resolution is converged only when every refinement agrees; the cheapest
