@@ -193,3 +193,36 @@ fn f9_frequencies_and_wavelengths_are_consistent() {
 fn f10_the_frequency_is_reported_at_45_and_55_kmh() {
     assert_reproduced(10);
 }
+
+/// The angle of attack on the 240 m arc: the leading wheelset of each bogie runs with its
+/// front towards the high rail (under-steer, the flanging attitude), the trailing one much
+/// nearer radial, and a wheelset's two wheels share their yaw (the axle's yaw bending,
+/// 2.6e7 N m/rad, lets them differ by far less than 0.1 mrad under these loads).
+#[test]
+fn leading_wheelsets_run_at_a_positive_angle_of_attack() {
+    let s = summary("paper-240m");
+    let aoa = |ws: u8, side: &str| {
+        s.wheels
+            .iter()
+            .find(|w| w.wheelset == ws && w.side == side)
+            .expect("wheel")
+            .angle_of_attack_mrad
+    };
+    for (leading, trailing) in [(1, 2), (3, 4)] {
+        for ws in [leading, trailing] {
+            assert!(
+                (aoa(ws, "high") - aoa(ws, "low")).abs() < 0.1,
+                "wheelset {ws}: {} {}",
+                aoa(ws, "high"),
+                aoa(ws, "low")
+            );
+        }
+        assert!(aoa(leading, "high") > 1.0, "{}", aoa(leading, "high"));
+        assert!(
+            aoa(trailing, "high").abs() < 0.5 * aoa(leading, "high"),
+            "{} {}",
+            aoa(trailing, "high"),
+            aoa(leading, "high")
+        );
+    }
+}

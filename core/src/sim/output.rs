@@ -75,6 +75,9 @@ pub struct WheelOutput {
     pub adhesion: Adhesion,
     /// Lateral shift of the wheel relative to its (deflected) rail head, m, +left.
     pub contact_shift_m: f64,
+    /// Yaw of the wheel relative to the track's tangent at the step's predicted state
+    /// (the angle of attack), rad, + turning left.
+    pub yaw_rad: f64,
     /// Creep force factor: `tangential_n` / static wheel load, dimensionless.
     pub creep_force_factor: f64,
     /// Saturation value μs·`normal_n` / static wheel load, dimensionless.

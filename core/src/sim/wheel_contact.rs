@@ -329,6 +329,7 @@ pub fn evaluate(
     // Stage 3: forces on the wheelset and the rail, and the outputs.
     let mut out = WheelForces::default();
     out.output.contact_shift_m = *shift_m;
+    out.output.yaw_rad = wheel.yaw_rad;
     let mut any_slip = false;
     let mut resultant = [0.0; 3];
     for slot in [TREAD, FLANGE] {

@@ -523,6 +523,7 @@ mod tests {
             creep_force_oscillation: 0.02,
             min_saturation_margin: 0.05,
             max_flange_normal_n: 90e3,
+            angle_of_attack_mrad: 0.0,
             first_slip_m: None,
             last_slip_m: None,
             points: Vec::new(),

@@ -281,6 +281,7 @@ pub fn simulate(
                 analysis_hz,
                 out.speed_mps,
                 p.track.sleeper_spacing_m,
+                left_is_high(&p),
             );
             wheels.push(row);
         }

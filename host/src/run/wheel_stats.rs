@@ -91,6 +91,9 @@ pub struct WheelStats {
     min_saturation_margin: f64,
     max_flange_normal_n: f64,
     seen: bool,
+    /// Sums over the arc body: yaw (rad·m) and distance (m).
+    body_yaw_rad_m: f64,
+    body_m: f64,
     /// Block means of the creep force factor while the wheel is on the arc.
     arc_cff: Vec<f64>,
     block_sum: f64,
@@ -179,6 +182,10 @@ pub struct WheelSummary {
     pub min_saturation_margin: f64,
     /// Peak flange normal force on the curve, N (0: no flange contact).
     pub max_flange_normal_n: f64,
+    /// Mean yaw of the wheel relative to the track over the arc body, mrad, positive with
+    /// its front towards the high rail: the angle of attack (0 when off the arc body).
+    #[serde(default)]
+    pub angle_of_attack_mrad: f64,
     /// Station of the wheel at its first slip on the curve, m from the curve's start.
     pub first_slip_m: Option<f64>,
     /// Station at its last slip, m from the curve's start.
@@ -198,6 +205,10 @@ impl WheelStats {
         }
         if place == Place::Off {
             return;
+        }
+        if place == Place::ArcBody {
+            self.body_m += ds_m;
+            self.body_yaw_rad_m += w.yaw_rad * ds_m;
         }
         let margin = w.saturation_value - w.creep_force_factor;
         if !self.seen || margin < self.min_saturation_margin {
@@ -226,7 +237,8 @@ impl WheelStats {
     }
 
     /// The summary row; `sample_hz` is the arc series' rate, `speed_mps` the speed,
-    /// `sleeper_spacing_m` the sleeper spacing.
+    /// `sleeper_spacing_m` the sleeper spacing, `left_is_high` whether the curve's high
+    /// rail is the left one (the sign of the angle of attack).
     pub fn summary(
         &self,
         wheelset: u8,
@@ -234,6 +246,7 @@ impl WheelStats {
         sample_hz: f64,
         speed_mps: f64,
         sleeper_spacing_m: f64,
+        left_is_high: bool,
     ) -> WheelSummary {
         let (lo, hi) = DOMINANT_BAND_HZ;
         let dominant = dominant_frequency_hz(&self.arc_cff, sample_hz, lo, hi, DOMINANCE_THRESHOLD);
@@ -263,6 +276,13 @@ impl WheelStats {
             creep_force_oscillation: detrended_rms(&self.arc_cff),
             min_saturation_margin: self.min_saturation_margin,
             max_flange_normal_n: self.max_flange_normal_n,
+            // NOTE: yaw is + turning left, so a front towards a high left rail is + yaw.
+            angle_of_attack_mrad: if self.body_m > 0.0 {
+                let toward_high = if left_is_high { 1.0 } else { -1.0 };
+                1e3 * toward_high * self.body_yaw_rad_m / self.body_m
+            } else {
+                0.0
+            },
             first_slip_m,
             last_slip_m,
             points: [(TREAD, "tread"), (FLANGE, "flange")]
@@ -305,6 +325,32 @@ pub fn detrended_rms(x: &[f64]) -> f64 {
 mod tests {
     use super::*;
 
+    /// The angle of attack is the arc body's mean yaw, in mrad, signed towards the high
+    /// rail: only arc-body steps count, and the sign follows which rail is high.
+    #[test]
+    fn angle_of_attack_is_the_arc_body_mean_towards_the_high_rail() {
+        let mut s = WheelStats::default();
+        let mut w = wheel(false, 0.1, 0.3);
+        for (yaw, place) in [
+            (0.050, Place::Junction),
+            (0.004, Place::ArcBody),
+            (0.006, Place::ArcBody),
+        ] {
+            w.yaw_rad = yaw;
+            s.observe(&w, 0.0, 0.5, place);
+        }
+        let left_high = s.summary(1, "high", 1000.0, 13.9, 0.695, true);
+        assert!((left_high.angle_of_attack_mrad - 5.0).abs() < 1e-12);
+        let right_high = s.summary(1, "high", 1000.0, 13.9, 0.695, false);
+        assert!((right_high.angle_of_attack_mrad + 5.0).abs() < 1e-12);
+        assert_eq!(
+            WheelStats::default()
+                .summary(1, "high", 1000.0, 13.9, 0.695, true)
+                .angle_of_attack_mrad,
+            0.0
+        );
+    }
+
     fn wheel(slip: bool, cff: f64, sat: f64) -> WheelOutput {
         WheelOutput {
             adhesion: if slip {
@@ -332,7 +378,7 @@ mod tests {
                 Place::ArcBody,
             );
         }
-        let r = s.summary(1, "high", 1000.0, 13.9, 0.695);
+        let r = s.summary(1, "high", 1000.0, 13.9, 0.695, true);
         assert_eq!(r.slip_events, 2);
         assert!((r.slip_distance_m - 0.3).abs() < 1e-12);
         assert_eq!((r.first_slip_m, r.last_slip_m), (Some(1.0), Some(4.0)));
@@ -374,7 +420,7 @@ mod tests {
                 5,
             );
         }
-        let r = s.summary(1, "high", 2000.0, 13.9, 0.695);
+        let r = s.summary(1, "high", 2000.0, 13.9, 0.695, true);
         let f = r.dominant_hz.unwrap();
         assert!((f - 23.5).abs() < 0.2, "{f}");
         assert!((r.wavelength_m.unwrap() - 13.9 / f).abs() < 1e-12);
