@@ -6,9 +6,14 @@
 //! an HDR histogram allocated beforehand (1 ns to 10 s at 3 significant digits: quantiles
 //! within 0.1 %), so nothing allocates while timing. The maximum is kept exactly beside it.
 //!
-//! Not done, because containers refuse it: pinning the thread, SCHED_FIFO, `mlockall`.
-//! The tail therefore includes whatever the machine's other load and the kernel add; on
-//! a shared or virtual machine treat p99.99 and the maximum as an upper bound.
+//! By default the thread runs under normal scheduling on any CPU, so the tail includes
+//! whatever the machine's other load and the kernel add. `--rt-priority`, `--cpu` and
+//! `--mlock` ([`crate::realtime`]) time it as a rig runs the plant: SCHED_FIFO, pinned to
+//! one CPU, memory locked. The machine's own wake-up latency under the same settings
+//! ([`crate::wakeup`]) is measured beside it, since a paced step starts only when the
+//! thread wakes: the second margin is the budget over both tails together. On a virtual
+//! machine the host's preemption shows in both; treat p99.99 and the maximum as upper
+//! bounds.
 
 use std::time::Instant;
 
@@ -100,6 +105,13 @@ impl Verdict {
     }
 }
 
+/// The budget over the step's and the wake-up's p99.99 together: what is left of a period
+/// when a late wake-up meets a long step (the sum of two p99.99 tails is pessimistic, as
+/// both rarely coincide).
+pub fn margin_with_wakeup(budget_ns: f64, step_p9999_ns: u64, wakeup_p9999_ns: u64) -> f64 {
+    budget_ns / step_p9999_ns.saturating_add(wakeup_p9999_ns).max(1) as f64
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -127,5 +139,12 @@ mod tests {
             Verdict::new(&times(50_000), 10_000.0).fits,
             "exactly 2 fits"
         );
+    }
+
+    #[test]
+    fn the_margin_with_wake_up_is_budget_over_both_tails() {
+        assert_eq!(margin_with_wakeup(100_000.0, 20_000, 5_000), 4.0);
+        assert_eq!(margin_with_wakeup(100_000.0, 25_000, 0), 4.0);
+        assert_eq!(margin_with_wakeup(100.0, 0, 0), 100.0, "at least 1 ns");
     }
 }

@@ -38,6 +38,10 @@ pub enum HostError {
     /// `decode`).
     #[error("{0}")]
     Hil(#[from] crate::hil::HilError),
+    /// A real-time setting (`--rt-priority`, `--cpu`, `--mlock`) out of range, not
+    /// permitted, or naming no CPU.
+    #[error("{0}")]
+    Realtime(#[from] crate::realtime::RealtimeError),
     /// An output could not be written.
     #[error("cannot write {path}: {source}")]
     Write {
@@ -64,7 +68,8 @@ impl HostError {
             | Self::Profile(_)
             | Self::Scenario(_)
             | Self::Usage(_)
-            | Self::SnapshotFile(_) => 2,
+            | Self::SnapshotFile(_)
+            | Self::Realtime(_) => 2,
             Self::Write { .. } | Self::Plot(_) | Self::Simulation { .. } => 1,
             Self::Hil(e) => e.exit_code(),
         }

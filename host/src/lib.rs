@@ -7,7 +7,8 @@
 //! - [`cli`]: the argument structure and the command handlers;
 //! - [`contact_table`]: wheel and rail profiles, and the contact-geometry tables built from
 //!   them for core;
-//! - [`error`]: the host error type, which carries file, line and key.
+//! - [`error`]: the host error type, which carries file, line and key;
+//! - [`realtime`]: SCHED_FIFO, CPU affinity and locked memory for `hil` and `budget`.
 
 pub mod analysis;
 pub mod atomic_write;
@@ -23,6 +24,7 @@ pub mod modes;
 pub mod parallel;
 pub mod plant;
 pub mod plots;
+pub mod realtime;
 pub mod report;
 pub mod run;
 pub mod scenario;
@@ -31,5 +33,6 @@ pub mod snapshot_file;
 pub mod sweep;
 pub mod track_analysis;
 pub mod wagon_analysis;
+pub mod wakeup;
 
 pub use error::HostError;

@@ -79,3 +79,43 @@ pub fn contact_table(wheel: &str) -> railslip_core::contact::table::ContactTable
         .to_core()
         .expect("core table")
 }
+
+/// Whether this process may have what `--rt-priority 80 --mlock` asks for: SCHED_FIFO at
+/// 80 (CAP_SYS_NICE, or an RLIMIT_RTPRIO of at least 80) and all memory locked
+/// (CAP_IPC_LOCK, or an unlimited RLIMIT_MEMLOCK). Tests of the real-time settings expect
+/// them granted where this holds (CI runs as root) and refused where it does not.
+pub fn realtime_permitted() -> bool {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    let cap_eff = status
+        .lines()
+        .find_map(|l| l.strip_prefix("CapEff:"))
+        .and_then(|h| u64::from_str_radix(h.trim(), 16).ok())
+        .unwrap_or(0);
+    let has = |bit: u32| cap_eff & (1 << bit) != 0;
+    const CAP_IPC_LOCK: u32 = 14;
+    const CAP_SYS_NICE: u32 = 23;
+    let limits = std::fs::read_to_string("/proc/self/limits").unwrap_or_default();
+    // `Max realtime priority     0     0`, `Max locked memory  8388608  8388608  bytes`:
+    // the soft limit is the first value.
+    let soft = |name: &str| {
+        limits
+            .lines()
+            .find_map(|l| l.strip_prefix(name))
+            .and_then(|rest| rest.split_whitespace().next().map(str::to_owned))
+    };
+    let rtprio = soft("Max realtime priority").and_then(|v| v.parse::<u64>().ok());
+    let memlock = soft("Max locked memory");
+    (has(CAP_SYS_NICE) || rtprio.is_some_and(|p| p >= 80))
+        && (has(CAP_IPC_LOCK) || memlock.as_deref() == Some("unlimited"))
+}
+
+/// The highest-numbered online CPU (`/sys/devices/system/cpu/online`, e.g. `0-1` → 1): the
+/// one a rig would isolate, and the one the real-time tests pin to.
+pub fn last_online_cpu() -> usize {
+    let list = std::fs::read_to_string("/sys/devices/system/cpu/online").expect("online CPUs");
+    list.trim()
+        .split(',')
+        .filter_map(|part| part.rsplit('-').next()?.trim().parse().ok())
+        .max()
+        .expect("an online CPU")
+}

@@ -1,8 +1,14 @@
 //! `railslip budget` end to end: the JSON keys hold together (quantiles ordered, the
-//! budget exactly 1e9/H, the margin and the verdict consistent with them), the text table
-//! shows the same, and bad input is refused with exit code 2.
+//! budget exactly 1e9/H, the margins and the verdict consistent with them), the text table
+//! shows the same, bad input is refused with exit code 2, the real-time settings are
+//! granted where the process may have them and refused where not, and the machine's
+//! wake-up latency agrees with cyclictest's (rt-tests) under the same settings.
 
-use railslip_tests::{railslip, railslip_json, railslip_rejects};
+use std::process::Command;
+
+use railslip_tests::{
+    last_online_cpu, railslip, railslip_json, railslip_rejects, realtime_permitted,
+};
 
 fn ns(v: &serde_json::Value, key: &str) -> u64 {
     v[key]
@@ -44,6 +50,47 @@ fn json_keys_are_consistent() {
     assert_eq!(v["modes"], railslip::scenario::spec::SCENARIO_MODES);
     let mean = num(&v, "mean_ns");
     assert!(mean >= 1.0 && mean <= max as f64, "{v}");
+    // The machine's wake-up latency at the step period: as many wake-ups as steps (3 000
+    // at 3 kHz is 1 s, under the 10 s cap), quantiles ordered, the second margin the
+    // budget over both p99.99 together.
+    assert_eq!(v["wakeups"], 3000);
+    let (w50, w99, w9999, wmax) = (
+        ns(&v, "wakeup_median_ns"),
+        ns(&v, "wakeup_p99_ns"),
+        ns(&v, "wakeup_p9999_ns"),
+        ns(&v, "wakeup_max_ns"),
+    );
+    assert!(
+        w50 > 0 && w50 <= w99 && w99 <= w9999 && w9999 <= wmax,
+        "{v}"
+    );
+    assert_eq!(
+        num(&v, "margin_with_wakeup"),
+        budget_ns / (p9999 + w9999) as f64
+    );
+    assert!(num(&v, "margin_with_wakeup") < margin);
+    assert_eq!(
+        v["granted"],
+        serde_json::json!({"rt_priority": null, "cpu": null, "mlock": null}),
+        "nothing asked, nothing in force"
+    );
+}
+
+/// `--wakeups` sets the count; its default is capped at 10 s of periods (10 Hz: 100).
+#[test]
+fn the_wake_up_count_is_the_steps_capped_at_ten_seconds() {
+    let v = railslip_json(&[
+        "budget",
+        "--step-hz",
+        "20000",
+        "--steps",
+        "300",
+        "--wakeups",
+        "1234",
+    ]);
+    assert_eq!(v["wakeups"], 1234);
+    let v = railslip_json(&["budget", "--step-hz", "10", "--steps", "300"]);
+    assert_eq!(v["wakeups"], 100, "10 s at 10 Hz, not 300 wake-ups");
 }
 
 /// A rate no machine meets (1 THz: a budget of 1 ps) does not fit; the verdict follows
@@ -66,12 +113,14 @@ fn the_text_report_is_a_table_of_the_same() {
     );
     let text = String::from_utf8_lossy(&out.stdout);
     for row in [
+        "settings      none",
         "median",
         "p99 ",
         "p99.99",
         "max",
         "budget",
-        "margin",
+        "margin ",
+        "margin+wake",
         "fits",
         "real time",
     ] {
@@ -81,6 +130,13 @@ fn the_text_report_is_a_table_of_the_same() {
         );
     }
     assert!(text.contains("100.000 µs"), "the 100 µs budget:\n{text}");
+    // Two columns: the step and the wake-up, each in µs.
+    let median = text.lines().find(|l| l.starts_with("median")).unwrap();
+    assert_eq!(median.matches(" µs").count(), 2, "{median}");
+    assert!(
+        text.lines()
+            .any(|l| l.contains("step") && l.contains("wake-up"))
+    );
 }
 
 #[test]
@@ -99,4 +155,151 @@ fn bad_input_is_refused() {
     let e = railslip_rejects(&["budget", "--step-hz", "1000", "--steps", "0"]);
     assert!(e.contains("--steps 0"), "{e}");
     railslip_rejects(&["budget", "--steps", "10"]);
+    let e = railslip_rejects(&["budget", "--step-hz", "1000", "--wakeups", "0"]);
+    assert!(e.contains("--wakeups 0"), "{e}");
+}
+
+/// Out of SCHED_FIFO's range and no such CPU are refused whoever runs it: one line, exit
+/// code 2, nothing on stdout.
+#[test]
+fn real_time_settings_out_of_range_are_refused() {
+    for p in ["0", "100"] {
+        let e = railslip_rejects(&[
+            "budget",
+            "--step-hz",
+            "1000",
+            "--steps",
+            "10",
+            "--rt-priority",
+            p,
+        ]);
+        assert!(
+            e.contains(&format!(
+                "--rt-priority {p} is outside SCHED_FIFO's range 1..=99"
+            )),
+            "{e}"
+        );
+        assert_eq!(e.trim_end().lines().count(), 1, "{e}");
+    }
+    let e = railslip_rejects(&[
+        "budget",
+        "--step-hz",
+        "1000",
+        "--steps",
+        "10",
+        "--cpu",
+        "4096",
+    ]);
+    assert!(e.contains("--cpu 4096: no such CPU (online: "), "{e}");
+    let e = railslip_rejects(&["budget", "--step-hz", "1000", "--rt-priority", "x"]);
+    assert!(e.contains("--rt-priority"), "{e}");
+}
+
+/// The median of a cyclictest histogram (`-h`: lines `µs count`, then `#` lines), µs.
+fn histogram_median_us(text: &str) -> f64 {
+    let buckets: Vec<(u64, u64)> = text
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .filter_map(|l| {
+            let mut it = l.split_whitespace();
+            Some((it.next()?.parse().ok()?, it.next()?.parse().ok()?))
+        })
+        .collect();
+    let total: u64 = buckets.iter().map(|b| b.1).sum();
+    assert!(total > 0, "no cyclictest histogram in:\n{text}");
+    let mut seen = 0;
+    for (us, n) in buckets {
+        seen += n;
+        if 2 * seen >= total {
+            // Bucket k holds latencies in [k, k+1) µs: its middle.
+            return us as f64 + 0.5;
+        }
+    }
+    unreachable!("the cumulative count reaches the total")
+}
+
+/// Where the process may have them (CI runs as root), `--rt-priority 80 --cpu K --mlock`
+/// are granted and reported as in force; the wake-up latency measured under them agrees
+/// with cyclictest's under the same settings (SCHED_FIFO 80, CPU K, mlockall, 100 µs
+/// absolute deadlines). Where it may not, they are refused as not permitted.
+///
+/// The check compares medians, within a factor of 3: both measure the same kernel path
+/// (timer interrupt, wake-up, switch to the thread, clock read), so on a quiet machine they
+/// differ by well under 1 µs; these virtual machines are preempted by their host and share
+/// it with other jobs, which moves the median by tens of per cent between runs and the
+/// maximum by orders of magnitude, so maxima are not compared. A factor of 3 still catches
+/// a wrong unit (1000×), a loop that drifts instead of keeping absolute deadlines, or the
+/// 50 µs default timer slack left in place.
+#[test]
+fn real_time_settings_are_granted_or_refused_and_the_wake_up_latency_agrees_with_cyclictest() {
+    let cpu = last_online_cpu().to_string();
+    let rt = ["--rt-priority", "80", "--cpu", cpu.as_str(), "--mlock"];
+    let mut args = vec![
+        "budget",
+        "--step-hz",
+        "10000",
+        "--steps",
+        "2000",
+        "--wakeups",
+        "20000",
+    ];
+    args.extend(rt);
+    if !realtime_permitted() {
+        let e = railslip_rejects(&args);
+        assert!(
+            e.contains("--rt-priority 80: SCHED_FIFO not permitted"),
+            "{e}"
+        );
+        let e = railslip_rejects(&["budget", "--step-hz", "1000", "--steps", "10", "--mlock"]);
+        assert!(e.contains("--mlock: mlockall"), "{e}");
+        eprintln!("not permitted SCHED_FIFO and mlockall here: checked that both are refused");
+        return;
+    }
+    let v = railslip_json(&args);
+    assert_eq!(
+        v["granted"],
+        serde_json::json!({"rt_priority": 80, "cpu": last_online_cpu(), "mlock": true}),
+        "{v}"
+    );
+    assert_eq!(v["wakeups"], 20000);
+    let ours_us = ns(&v, "wakeup_median_ns") as f64 * 1e-3;
+    let text = railslip(&args);
+    let table = String::from_utf8_lossy(&text.stdout);
+    assert!(
+        table.contains(&format!(
+            "settings      SCHED_FIFO 80, CPU {cpu}, memory locked"
+        )),
+        "{table}"
+    );
+    let Ok(out) = Command::new("cyclictest")
+        .args([
+            "-t1",
+            "-p80",
+            "-a",
+            cpu.as_str(),
+            "-m",
+            "-i100",
+            "-l20000",
+            "-q",
+            "-h",
+            "10000",
+            "--default-system",
+        ])
+        .output()
+    else {
+        eprintln!("SKIPPED: cyclictest is not installed (rt-tests; scripts/setup test)");
+        return;
+    };
+    assert!(
+        out.status.success(),
+        "cyclictest: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let theirs_us = histogram_median_us(&String::from_utf8_lossy(&out.stdout));
+    let ratio = ours_us / theirs_us;
+    eprintln!("median wake-up latency: railslip {ours_us:.2} µs, cyclictest {theirs_us:.1} µs");
+    assert!(
+        (1.0 / 3.0..=3.0).contains(&ratio),
+        "median wake-up latency: railslip {ours_us:.2} µs, cyclictest {theirs_us:.1} µs"
+    );
 }

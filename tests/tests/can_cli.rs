@@ -4,7 +4,9 @@
 use railslip_can::frame::{LastError, SimState, Status, encode_friction};
 use railslip_can::{Format, Frame, encode, encode_points};
 use railslip_core::sim::StepOutput;
-use railslip_tests::{railslip, railslip_json, railslip_rejects};
+use railslip_tests::{
+    last_online_cpu, railslip, railslip_json, railslip_rejects, realtime_permitted,
+};
 
 #[test]
 fn dbc_prints_the_committed_file() {
@@ -112,6 +114,93 @@ fn hil_and_rig_name_a_missing_or_wrong_interface() {
         "0.2,0.3@1",
     ]);
     assert!(e.contains("--set-friction"), "{e}");
+}
+
+/// `--no-bus`: the real-time loop on a bus of its own (no CAN interface needed), every
+/// frame counted; the real-time settings are granted where the process may have them and
+/// reported as in force, and a refused one (out of range, no such CPU, not permitted)
+/// stops the run before anything is written: no record file, nothing on stdout.
+#[test]
+fn hil_without_a_bus_runs_the_real_time_loop_with_or_without_real_time_settings() {
+    let v = railslip_json(&["hil", "--no-bus", "--steps", "2000"]);
+    assert_eq!(v["iface"], "no-bus");
+    assert_eq!(v["mode"], "real-time");
+    assert_eq!(
+        (v["steps"].as_u64(), v["publish_ticks"].as_u64()),
+        (Some(2000), Some(20))
+    );
+    assert!(v["frames_sent"].as_u64().unwrap() >= 20 * 8 + 2, "{v}");
+    assert!(v["jitter_p9999_ns"].as_u64().unwrap() <= v["jitter_max_ns"].as_u64().unwrap());
+    assert_eq!(v["command_latency"]["commands"], 0);
+    assert_eq!(v["command_latency"]["steps_max"], serde_json::Value::Null);
+    assert_eq!(
+        v["granted"],
+        serde_json::json!({"rt_priority": null, "cpu": null, "mlock": null})
+    );
+    assert!(v["late_frames"].as_u64().is_some(), "{v}");
+    let e = railslip_rejects(&["hil", "--no-bus", "--iface", "vcan0", "--steps", "10"]);
+    assert!(e.contains("--iface") && e.contains("--no-bus"), "{e}");
+    railslip_rejects(&["hil", "--steps", "10"]);
+
+    let dir = std::env::temp_dir().join(format!("railslip-hil-rt-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("tmp dir");
+    let record = dir.join("frames.jsonl");
+    let record = record.to_str().unwrap();
+    let cpu = last_online_cpu().to_string();
+    let base = ["hil", "--no-bus", "--steps", "2000", "--record", record];
+    for (flags, says) in [
+        (
+            vec!["--rt-priority", "0"],
+            "--rt-priority 0 is outside SCHED_FIFO's range 1..=99",
+        ),
+        (vec!["--rt-priority", "100"], "--rt-priority 100 is outside"),
+        (vec!["--cpu", "4096"], "--cpu 4096: no such CPU"),
+    ] {
+        let e = railslip_rejects(&[&base[..], &flags[..]].concat());
+        assert!(e.contains(says), "{flags:?}: {e}");
+        assert!(
+            !std::path::Path::new(record).exists(),
+            "{flags:?} wrote the record"
+        );
+    }
+    let rt = ["--rt-priority", "80", "--cpu", cpu.as_str(), "--mlock"];
+    let args = [&base[..], &rt[..]].concat();
+    if !realtime_permitted() {
+        let e = railslip_rejects(&args);
+        assert!(
+            e.contains("--rt-priority 80: SCHED_FIFO not permitted"),
+            "{e}"
+        );
+        assert!(
+            !std::path::Path::new(record).exists(),
+            "a refused run wrote the record"
+        );
+        return;
+    }
+    let v = railslip_json(&args);
+    assert_eq!(
+        v["granted"],
+        serde_json::json!({"rt_priority": 80, "cpu": last_online_cpu(), "mlock": true}),
+        "{v}"
+    );
+    assert_eq!(v["steps"], 2000);
+    assert_eq!(
+        v["recorded_frames"], v["frames_sent"],
+        "the recorder kept up, off the CPU"
+    );
+    let out = railslip(&args);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains(&format!("settings SCHED_FIFO 80, CPU {cpu}, memory locked")),
+        "{text}"
+    );
+    for row in [
+        "late frames",
+        "p99.99",
+        "command latency: no friction command",
+    ] {
+        assert!(text.contains(row), "no `{row}`:\n{text}");
+    }
 }
 
 fn candump_line(t_us: u64, f: &Frame) -> String {

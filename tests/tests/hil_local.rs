@@ -158,6 +158,11 @@ fn lockstep_rig_gets_every_frame_and_friction_acts_from_the_next_period() {
         (hil.steps, hil.syncs, hil.commands_applied, hil.bad_frames),
         (syncs * D, syncs, 1, 0)
     );
+    // Taken in before SYNC k+1, reflected in its answer: one publish period, H/P steps.
+    let l = hil.command_latency;
+    assert_eq!(l.commands, 1, "{l:?}");
+    assert_eq!((l.steps_min, l.steps_max), (Some(D), Some(D)), "{l:?}");
+    assert!(l.us_min.unwrap() > 0.0 && l.us_min == l.us_max, "{l:?}");
     for (p, period) in lines.chunks(9).enumerate() {
         for (w, l) in period[..8].iter().enumerate() {
             assert_eq!(l["name"], format!("CONTACT_W{}", w + 1));
@@ -336,14 +341,20 @@ fn a_full_transmit_queue_is_retried_and_counted() {
     assert_eq!(stream(&lines), stream(&clean));
 }
 
-/// A plant that diverges at a given step, for the fault path.
+/// A plant that diverges at a given step (the fault path), or spends `busy_ns` more on
+/// every step (overruns).
 struct FaultAt {
     inner: Box<dyn Plant>,
     at: u64,
+    busy_ns: u64,
 }
 
 impl Plant for FaultAt {
     fn step(&mut self) -> Result<&StepOutput, StepError> {
+        let t = std::time::Instant::now();
+        while (t.elapsed().as_nanos() as u64) < self.busy_ns {
+            std::hint::spin_loop();
+        }
         if self.inner.output().step + 1 == self.at {
             return Err(StepError {
                 step: self.at,
@@ -397,6 +408,7 @@ fn a_simulation_fault_sends_status_with_fault_set() {
     let faulty = Box::new(FaultAt {
         inner: plant(),
         at: 3 * D + 5,
+        busy_ns: 0,
     });
     let t = thread::spawn(move || hil::run(&cfg, faulty, p_end, &AtomicBool::new(false)));
     let path = tmp(&format!("fault-{}.jsonl", rand_name()));
@@ -457,18 +469,37 @@ fn real_time_paces_steps_and_publishes_at_the_publish_rate() {
         (r.steps, r.publish_ticks, r.commands_applied),
         (2000, 80, 1)
     );
+    // The friction command was waiting before the first step: taken in then, reflected in
+    // the first tick's frames, after H/P steps; those take (H/P − 1) periods of deadlines
+    // after the first, less the first wake-up's lateness, and without overruns end before
+    // the deadline after the tick.
+    let l = r.command_latency;
+    assert_eq!(
+        (l.commands, l.steps_min, l.steps_max),
+        (1, Some(D), Some(D)),
+        "{l:?}"
+    );
+    let period_us = 1e6 / STEP_HZ as f64;
+    let us = l.us_max.unwrap();
+    let first_late_us = r.jitter_max_ns.unwrap() as f64 * 1e-3;
+    assert!(us >= (D - 1) as f64 * period_us - first_late_us, "{l:?}");
+    if r.overruns == 0 {
+        assert!(us <= D as f64 * period_us, "{l:?}");
+        assert_eq!(r.late_frames, 0);
+    }
     assert_eq!(r.frames_sent, 80 * 8 + 4);
     assert_eq!(frames.len() as u64, r.frames_sent);
     assert!(r.wall_s >= 0.2, "absolute deadlines: {} s", r.wall_s);
     if r.overruns == 0 {
         assert!(r.wall_s < 0.5, "{} s", r.wall_s);
     }
-    let (p50, p99, max) = (
+    let (p50, p99, p9999, max) = (
         r.jitter_p50_ns.unwrap(),
         r.jitter_p99_ns.unwrap(),
+        r.jitter_p9999_ns.unwrap(),
         r.jitter_max_ns.unwrap(),
     );
-    assert!(p50 <= p99 && p99 <= max);
+    assert!(p50 <= p99 && p99 <= p9999 && p9999 <= max);
     assert!((r.sim_s - 0.2).abs() < 1e-9);
     // The record holds the frames sent, in order, t_s from the first frame.
     let lines = read_jsonl(&path);
@@ -490,6 +521,36 @@ fn real_time_paces_steps_and_publishes_at_the_publish_rate() {
     assert!(t.windows(2).all(|w| w[0] <= w[1]));
     // Tick k's frames leave at ≥ k/P after the first deadline.
     assert!(t[8 * 79 + 1] >= 79.0 / PUBLISH_HZ as f64);
+}
+
+/// A step longer than the period (150 µs at 10 kHz) overruns every deadline, and every
+/// contact frame goes out after its step's period: all counted late; STATUS frames are not
+/// contact frames and are not.
+#[test]
+fn steps_longer_than_the_period_make_every_contact_frame_late() {
+    let bus = LocalBus::new();
+    let (p_end, l_end) = (bus.end(), bus.end());
+    let done = Arc::new(AtomicBool::new(false));
+    let listener = listen(l_end, Arc::clone(&done));
+    let slow = Box::new(FaultAt {
+        inner: plant(),
+        at: u64::MAX,
+        busy_ns: 150_000,
+    });
+    let r = hil::run(
+        &config(false, 4 * D, None),
+        slow,
+        p_end,
+        &AtomicBool::new(false),
+    )
+    .expect("hil");
+    done.store(true, Ordering::Relaxed);
+    listener.join().unwrap();
+    assert_eq!((r.steps, r.publish_ticks), (4 * D, 4));
+    assert_eq!(r.overruns, 4 * D);
+    assert_eq!(r.late_frames, 4 * 8);
+    assert_eq!(r.frames_sent, 4 * 8 + 2, "the ready and the final STATUS");
+    assert_eq!(r.command_latency.commands, 0);
 }
 
 /// SIGINT (the stop flag) ends an unbounded run cleanly, with the statistics and a final

@@ -6,7 +6,7 @@ use std::sync::atomic::AtomicBool;
 
 use clap::Args;
 use railslip_can::Format;
-use railslip_can::transport::SocketCan;
+use railslip_can::transport::{LocalBus, SocketCan};
 
 use super::output::{Report, emit};
 use crate::HostError;
@@ -14,14 +14,22 @@ use crate::hil::record::Recorder;
 use crate::hil::rig::{self, FrictionAt, RigConfig, RigReport};
 use crate::hil::{self, DEFAULT_FD_DATA_BITRATE, HilConfig, HilError, HilReport};
 use crate::plant::Plant;
+use crate::realtime::{self, RealtimeArgs};
 use crate::scenario::Scenario;
+
+/// The interface name in the report of a run with `--no-bus`.
+pub const NO_BUS: &str = "no-bus";
 
 /// Arguments of `railslip hil`.
 #[derive(Debug, Clone, Args)]
 pub struct HilArgs {
     /// CAN interface (`vcan0`, `can0`).
-    #[arg(long)]
-    pub iface: String,
+    #[arg(long, required_unless_present = "no_bus", conflicts_with = "no_bus")]
+    pub iface: Option<String>,
+    /// Run without a CAN bus: frames are counted and discarded, no command arrives. For
+    /// timing the real-time loop (a soak) where there is no CAN interface.
+    #[arg(long, conflicts_with = "lockstep")]
+    pub no_bus: bool,
     /// Built-in scenario or scenario file.
     #[arg(long, default_value = "paper-240m")]
     pub scenario: String,
@@ -64,12 +72,15 @@ pub struct HilArgs {
     /// Write every frame sent as a JSON line.
     #[arg(long)]
     pub record: Option<PathBuf>,
+    /// SCHED_FIFO, CPU and memory locking for the loop's thread.
+    #[command(flatten)]
+    pub realtime: RealtimeArgs,
 }
 
 impl HilArgs {
     fn config(&self) -> HilConfig {
         HilConfig {
-            iface: self.iface.clone(),
+            iface: self.iface.clone().unwrap_or_else(|| NO_BUS.to_owned()),
             scenario: self.scenario.clone(),
             step_hz: self.step_hz,
             publish_hz: self.publish_hz,
@@ -88,11 +99,21 @@ impl HilArgs {
 impl Report for HilReport {
     fn human(&self) -> String {
         let ns = |v: Option<u64>| v.map_or("-".to_string(), |x| format!("{x} ns"));
+        let l = &self.command_latency;
+        let latency = match (l.steps_min, l.steps_max, l.us_min, l.us_mean, l.us_max) {
+            (Some(s0), Some(s1), Some(u0), Some(um), Some(u1)) => format!(
+                "{} friction commands, {s0}–{s1} steps, {u0:.0}/{um:.0}/{u1:.0} µs min/mean/max",
+                l.commands
+            ),
+            _ => "no friction command".to_owned(),
+        };
         format!(
             "railslip hil ({}, {} on {}): {} steps at {} Hz, {} publish ticks at {} Hz\n\
-             frames sent {}, overruns {}, bad frames {}, commands applied {}, syncs {}\n\
+             settings {}\n\
+             frames sent {}, overruns {}, late frames {}, bad frames {}, commands applied {}, syncs {}\n\
              tx retries {}, dropped {}, clipped {}, bus load {:.1} %\n\
-             step jitter p50 {}, p99 {}, max {}\n\
+             step jitter p50 {}, p99 {}, p99.99 {}, max {}\n\
+             command latency: {latency}\n\
              simulated {:.4} s in {:.3} s wall{}{}\nstate hash {}\n",
             self.mode,
             self.scenario,
@@ -101,8 +122,10 @@ impl Report for HilReport {
             self.step_hz,
             self.publish_ticks,
             self.publish_hz,
+            self.granted.describe(),
             self.frames_sent,
             self.overruns,
+            self.late_frames,
             self.bad_frames,
             self.commands_applied,
             self.syncs,
@@ -112,6 +135,7 @@ impl Report for HilReport {
             100.0 * self.bus_load_fraction,
             ns(self.jitter_p50_ns),
             ns(self.jitter_p99_ns),
+            ns(self.jitter_p9999_ns),
             ns(self.jitter_max_ns),
             self.sim_s,
             self.wall_s,
@@ -151,21 +175,34 @@ fn stop_flag() -> Result<Arc<AtomicBool>, HostError> {
     Ok(stop)
 }
 
-/// Runs `railslip hil` on SocketCAN: checks the configuration, builds the plant, opens
-/// the interface, runs, prints the statistics.
+/// Runs `railslip hil` on SocketCAN (or, with `--no-bus`, on a bus of its own that no one
+/// else is on): checks the configuration, applies the real-time settings, opens the
+/// interface, builds the plant, runs, prints the statistics.
 ///
 /// # Errors
 ///
-/// A bad configuration or scenario, a missing or down interface, a bus failure; a
-/// simulation fault after the statistics are printed.
+/// A bad configuration or scenario, a real-time setting refused, a missing or down
+/// interface, a bus failure; a simulation fault after the statistics are printed.
 pub fn hil(args: &HilArgs, json: bool) -> Result<(), HostError> {
     let config = args.config();
     config.check()?;
-    // NOTE: the interface first, so that a missing one fails before the plant is built.
-    let bus = SocketCan::open(&args.iface).map_err(HilError::from)?;
-    let plant = build_plant(&args.scenario, args.step_hz, args.modes)?;
+    // NOTE: before anything is opened or written, and before the plant is built so that
+    // its memory is locked and allocated from the loop's CPU.
+    realtime::apply(&args.realtime.request())?;
     let stop = stop_flag()?;
-    let report = hil::run(&config, plant, bus, &stop)?;
+    let report = match &args.iface {
+        // NOTE: the interface first, so that a missing one fails before the plant is built.
+        Some(iface) => {
+            let bus = SocketCan::open(iface).map_err(HilError::from)?;
+            let plant = build_plant(&args.scenario, args.step_hz, args.modes)?;
+            hil::run(&config, plant, bus, &stop)?
+        }
+        None => {
+            let bus = LocalBus::new().end();
+            let plant = build_plant(&args.scenario, args.step_hz, args.modes)?;
+            hil::run(&config, plant, bus, &stop)?
+        }
+    };
     emit(&report, json)?;
     match report.fault {
         Some(f) => Err(HilError::Fault(f).into()),

@@ -13,11 +13,14 @@
 //! - [`record`]: the JSON-lines form of frames, written on its own thread.
 //! - [`candump`]: reading `candump -L` logs (`railslip decode`).
 //! - [`pacing`]: the monotonic clock, absolute-deadline sleep and the jitter histogram.
+//! - [`command_latency`]: from a `CMD_FRICTION` taken in to the first contact frame that
+//!   reflects it.
 //!
 //! The codec, the DBC and the transports are in [`railslip_can`]; the wall clock lives only
 //! here (the core never reads one).
 
 pub mod candump;
+pub mod command_latency;
 mod error;
 pub mod lockstep;
 pub mod pacing;
@@ -34,10 +37,12 @@ use railslip_can::Transport;
 use railslip_can::busload::{self, BusConfig, BusLoad, LOAD_LIMIT};
 use serde::Serialize;
 
+pub use self::command_latency::CommandLatency;
 pub use self::error::HilError;
 use self::record::Recorder;
 use self::session::Session;
 use crate::plant::Plant;
+use crate::realtime::{self as rt, Granted};
 
 /// Default CAN FD data-phase bit rate, bit/s (a common 500 k / 2 M configuration).
 pub const DEFAULT_FD_DATA_BITRATE: f64 = 2_000_000.0;
@@ -224,6 +229,8 @@ pub struct HilReport {
     pub frames_sent: u64,
     /// Steps that ended after their next deadline (real time).
     pub overruns: u64,
+    /// Contact and point frames sent after the end of their step's period (real time).
+    pub late_frames: u64,
     /// Frames rejected.
     pub bad_frames: u64,
     /// Commands and control actions carried out.
@@ -240,6 +247,8 @@ pub struct HilReport {
     pub jitter_p50_ns: Option<u64>,
     /// 99th percentile of the lateness, ns.
     pub jitter_p99_ns: Option<u64>,
+    /// 99.99th percentile of the lateness, ns.
+    pub jitter_p9999_ns: Option<u64>,
     /// Largest lateness, ns.
     pub jitter_max_ns: Option<u64>,
     /// Simulated time, s.
@@ -250,6 +259,10 @@ pub struct HilReport {
     pub bus_load_fraction: f64,
     /// JSON lines written by `--record`.
     pub recorded_frames: Option<u64>,
+    /// From a `CMD_FRICTION` taken in to the first contact frame reflecting it.
+    pub command_latency: CommandLatency,
+    /// The real-time settings in force for the loop's thread; null where not in force.
+    pub granted: Granted,
     /// Ended by SIGINT.
     pub interrupted: bool,
     /// The simulation's fault, if it diverged.
@@ -279,6 +292,7 @@ pub fn run<T: Transport>(
     if let Some(path) = &config.record {
         session.record_to(Recorder::create(path)?);
     }
+    let granted = rt::in_force();
     let t0 = pacing::now_ns();
     let outcome = if config.lockstep {
         lockstep::run(&mut session, decimation, limit, stop).map(|()| None)
@@ -299,6 +313,7 @@ pub fn run<T: Transport>(
         counters: c,
         recorded,
         plant,
+        command_latency,
     } = session.finish()?;
     let q = |p: f64| jitter.as_ref().and_then(|j| j.quantile_ns(p));
     Ok(HilReport {
@@ -315,6 +330,7 @@ pub fn run<T: Transport>(
         publish_ticks: c.publish_ticks,
         frames_sent: c.frames_sent,
         overruns: c.overruns,
+        late_frames: c.late_frames,
         bad_frames: c.bad_frames,
         commands_applied: c.commands_applied,
         syncs: c.syncs,
@@ -323,11 +339,14 @@ pub fn run<T: Transport>(
         clipped_frames: c.clipped_frames,
         jitter_p50_ns: q(0.5),
         jitter_p99_ns: q(0.99),
+        jitter_p9999_ns: q(0.9999),
         jitter_max_ns: jitter.as_ref().and_then(pacing::Jitter::max_ns),
         sim_s: plant.output().time_s,
         wall_s,
         bus_load_fraction: config.bus_load().load_fraction,
         recorded_frames: recorded,
+        command_latency,
+        granted,
         interrupted: stop.load(std::sync::atomic::Ordering::Relaxed),
         fault,
         state_hash: format!("{:016x}", plant.state_hash()),

@@ -5,10 +5,13 @@
 //! 2. take in every received frame (commands apply before this step);
 //! 3. step the simulation;
 //! 4. every H/P steps publish the contact frames, and every [`status_every_ticks`] ticks a
-//!    `STATUS` heartbeat;
+//!    `STATUS` heartbeat; contact frames that went out after d_{k+1} count as late;
 //! 5. if the clock is already past d_{k+1}, count an overrun. The deadline is kept: the
 //!    next step starts at once and the loop catches up, so simulated time never drifts
 //!    from the wall clock.
+//!
+//! The thread's scheduling, CPU and memory locking are set before this runs
+//! ([`crate::realtime`]); here only the timer slack is tightened.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -50,7 +53,12 @@ pub fn run<T: Transport>(
         session.drain()?;
         session.step(false)?;
         if (k + 1).is_multiple_of(decimation) {
+            let sent = session.counters().frames_sent;
             session.publish()?;
+            if now_ns() > deadline + period_ns {
+                let n = session.counters().frames_sent - sent;
+                session.count_late_frames(n);
+            }
             if session
                 .counters()
                 .publish_ticks

@@ -102,7 +102,11 @@ impl Recorder {
         let (tx, rx) = sync_channel(CHANNEL_FRAMES);
         let writer = std::thread::Builder::new()
             .name("railslip-record".into())
-            .spawn(move || write_all(&rx, BufWriter::new(file)))
+            .spawn(move || {
+                // Off the plant's CPU and out of SCHED_FIFO, which it would inherit.
+                crate::realtime::leave_plant_cpu();
+                write_all(&rx, BufWriter::new(file))
+            })
             .map_err(|source| HilError::File {
                 path: path.display().to_string(),
                 source,

@@ -11,8 +11,10 @@ use railslip_can::{
     FRAMES_PER_TICK, Format, Frame, POINT_FRAMES_PER_TICK, SendError, Transport, decode, encode,
     encode_points,
 };
+use railslip_core::sim::CommandKind;
 
 use super::HilError;
+use super::command_latency::CommandLatency;
 use super::pacing::{now_ns, sleep_until};
 use super::record::Recorder;
 use crate::plant::Plant;
@@ -48,6 +50,8 @@ pub struct Counters {
     pub syncs: u64,
     /// Real-time steps that ended after their next deadline.
     pub overruns: u64,
+    /// Contact and point frames sent after the end of their step's period (real time).
+    pub late_frames: u64,
 }
 
 /// What is left of a session when it ends.
@@ -58,6 +62,8 @@ pub struct Finished {
     pub recorded: Option<u64>,
     /// The plant, in its final state.
     pub plant: Box<dyn Plant>,
+    /// Latency of the `CMD_FRICTION` commands taken in.
+    pub command_latency: CommandLatency,
 }
 
 /// The plant on a bus.
@@ -75,6 +81,7 @@ pub struct Session<T: Transport> {
     recorder: Option<Recorder>,
     frames: railslip_can::heapless::Vec<Frame, { FRAMES_PER_TICK + POINT_FRAMES_PER_TICK }>,
     last_status_ns: u64,
+    command_latency: CommandLatency,
 }
 
 impl<T: Transport> Session<T> {
@@ -96,6 +103,7 @@ impl<T: Transport> Session<T> {
             recorder: None,
             frames: railslip_can::heapless::Vec::new(),
             last_status_ns: 0,
+            command_latency: CommandLatency::default(),
         }
     }
 
@@ -118,6 +126,16 @@ impl<T: Transport> Session<T> {
     /// Counts one overrun.
     pub fn count_overrun(&mut self) {
         self.counters.overruns += 1;
+    }
+
+    /// Counts `n` frames sent after their step's period ended.
+    pub fn count_late_frames(&mut self, n: u64) {
+        self.counters.late_frames += n;
+    }
+
+    /// The command latency so far.
+    pub fn command_latency(&self) -> &CommandLatency {
+        &self.command_latency
     }
 
     /// The plant.
@@ -157,6 +175,7 @@ impl<T: Transport> Session<T> {
             counters: self.counters,
             recorded,
             plant: self.plant,
+            command_latency: self.command_latency,
         })
     }
 
@@ -170,6 +189,9 @@ impl<T: Transport> Session<T> {
             Ok(Inbound::Command(c)) => {
                 self.plant.apply(c);
                 self.counters.commands_applied += 1;
+                if matches!(c.kind(), CommandKind::Friction { .. }) {
+                    self.command_latency.taken(now_ns(), self.counters.steps);
+                }
                 None
             }
             Ok(Inbound::Control(c)) => {
@@ -276,6 +298,10 @@ impl<T: Transport> Session<T> {
         for i in 0..self.frames.len() {
             let frame = self.frames[i];
             self.send(&frame)?;
+            if i == 0 {
+                self.command_latency
+                    .contact_sent(now_ns(), self.counters.steps);
+            }
         }
         Ok(())
     }
