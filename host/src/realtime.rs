@@ -143,7 +143,7 @@ pub enum RealtimeError {
     },
     /// `mlockall` refused.
     #[error(
-        "--mlock: mlockall(MCL_CURRENT | MCL_FUTURE) not permitted ({reason}; it needs CAP_IPC_LOCK or an RLIMIT_MEMLOCK above the process's size)"
+        "--mlock: mlockall(MCL_CURRENT | MCL_FUTURE) not permitted ({reason}; it needs CAP_IPC_LOCK or an unlimited RLIMIT_MEMLOCK, ulimit -l unlimited)"
     )]
     MlockNotPermitted {
         /// The kernel's answer.
@@ -278,6 +278,16 @@ fn pin_to(cpu: usize) -> Result<(), RealtimeError> {
 }
 
 fn lock_memory() -> Result<(), RealtimeError> {
+    // NOTE: under a finite RLIMIT_MEMLOCK, mlockall can succeed while the process is still
+    // small, and a later allocation (the plant, the prefault) then fails and aborts. Refuse
+    // up front instead.
+    if let Some(limit) = finite_memlock_limit()
+        && !has_capability(CAP_IPC_LOCK)
+    {
+        return Err(RealtimeError::MlockNotPermitted {
+            reason: format!("RLIMIT_MEMLOCK is {} KiB", limit / 1024),
+        });
+    }
     keep_freed_heap();
     mlockall(MlockAllFlags::MCL_CURRENT | MlockAllFlags::MCL_FUTURE).map_err(|e| {
         RealtimeError::MlockNotPermitted {
@@ -393,6 +403,30 @@ fn keep_freed_heap() {
         libc::mallopt(libc::M_TRIM_THRESHOLD, -1);
         libc::mallopt(libc::M_MMAP_MAX, 0);
     }
+}
+
+/// CAP_IPC_LOCK's bit in the capability sets (capability.h).
+const CAP_IPC_LOCK: u32 = 14;
+
+/// Whether the process's effective capabilities (`/proc/self/status`) hold `bit`.
+fn has_capability(bit: u32) -> bool {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find_map(|l| l.strip_prefix("CapEff:"))
+                .and_then(|h| u64::from_str_radix(h.trim(), 16).ok())
+        })
+        .is_some_and(|caps| caps & (1 << bit) != 0)
+}
+
+/// The soft RLIMIT_MEMLOCK in bytes when it is finite (`/proc/self/limits`).
+fn finite_memlock_limit() -> Option<u64> {
+    let limits = std::fs::read_to_string("/proc/self/limits").ok()?;
+    let rest = limits
+        .lines()
+        .find_map(|l| l.strip_prefix("Max locked memory"))?;
+    rest.split_whitespace().next()?.parse().ok()
 }
 
 /// The kernel's list of online CPUs (`0-1`), if it can be read.

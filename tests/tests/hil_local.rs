@@ -160,6 +160,7 @@ fn lockstep_rig_gets_every_frame_and_friction_acts_from_the_next_period() {
     );
     // Taken in before SYNC k+1, reflected in its answer: one publish period, H/P steps.
     let l = hil.command_latency;
+    eprintln!("lockstep command latency: {l:?}");
     assert_eq!(l.commands, 1, "{l:?}");
     assert_eq!((l.steps_min, l.steps_max), (Some(D), Some(D)), "{l:?}");
     assert!(l.us_min.unwrap() > 0.0 && l.us_min == l.us_max, "{l:?}");
@@ -474,6 +475,7 @@ fn real_time_paces_steps_and_publishes_at_the_publish_rate() {
     // after the first, less the first wake-up's lateness, and without overruns end before
     // the deadline after the tick.
     let l = r.command_latency;
+    eprintln!("real-time command latency: {l:?}");
     assert_eq!(
         (l.commands, l.steps_min, l.steps_max),
         (1, Some(D), Some(D)),

@@ -216,6 +216,17 @@ fn lockstep_rehearsal_with_rig_is_complete_reproducible_and_takes_friction() {
     assert_eq!(rrec.len(), 2700, "8 contact frames and a STATUS per period");
     assert_eq!(hil["steps"], 300 * D);
     assert_eq!(hil["commands_applied"], 1);
+    // The friction command, taken in before SYNC 151, is in its answer: H/P steps later.
+    let l = &hil["command_latency"];
+    assert_eq!(
+        (
+            l["commands"].as_u64(),
+            l["steps_min"].as_u64(),
+            l["steps_max"].as_u64()
+        ),
+        (Some(1), Some(D), Some(D)),
+        "{hil}"
+    );
     // What the rig received is what the plant recorded sending (less its heartbeats).
     let answers: Vec<Value> = hrec
         .iter()

@@ -237,3 +237,31 @@ fn report(
         granted,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(step_hz: f64, steps: u64, wakeups: Option<u64>) -> BudgetArgs {
+        BudgetArgs {
+            scenario: "paper-240m".into(),
+            step_hz,
+            steps,
+            wakeups,
+            realtime: RealtimeArgs::default(),
+        }
+    }
+
+    #[test]
+    fn wake_ups_default_to_the_steps_up_to_ten_seconds_of_periods() {
+        assert_eq!(wakeups(&args(10_000.0, 3_000, None)), 3_000);
+        assert_eq!(
+            wakeups(&args(10_000.0, 1_000_000, None)),
+            100_000,
+            "10 s at 10 kHz"
+        );
+        assert_eq!(wakeups(&args(10.0, 300, None)), 100, "10 s at 10 Hz");
+        assert_eq!(wakeups(&args(0.01, 300, None)), 1, "at least one");
+        assert_eq!(wakeups(&args(10.0, 300, Some(7))), 7, "--wakeups wins");
+    }
+}
