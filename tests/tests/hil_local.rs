@@ -525,6 +525,60 @@ fn real_time_paces_steps_and_publishes_at_the_publish_rate() {
     assert!(t[8 * 79 + 1] >= 79.0 / PUBLISH_HZ as f64);
 }
 
+/// Friction commands arriving at any point of a publish period, in real time: each is
+/// reflected by the next tick's frames, so after 1 … H/P steps, and in no more µs than
+/// those steps' deadlines span plus the loop's worst lateness.
+#[test]
+fn real_time_commands_are_reflected_within_one_publish_period() {
+    let bus = LocalBus::new();
+    let (p_end, mut c_end) = (bus.end(), bus.end());
+    let done = Arc::new(AtomicBool::new(false));
+    let d2 = Arc::clone(&done);
+    // 37 ms apart: not a multiple of the 2.5 ms publish period, so the commands land at
+    // different points of it.
+    let sender = thread::spawn(move || {
+        let mut sent = 0u64;
+        while !d2.load(Ordering::Relaxed) {
+            thread::sleep(std::time::Duration::from_micros(37_000));
+            let mu = if sent % 2 == 0 { 0.25 } else { 0.3 };
+            c_end
+                .send(&encode_friction(mu, 0.2, Format::Classic))
+                .unwrap();
+            sent += 1;
+        }
+        sent
+    });
+    let r = hil::run(
+        &config(false, 10_000, None),
+        plant(),
+        p_end,
+        &AtomicBool::new(false),
+    )
+    .expect("hil");
+    done.store(true, Ordering::Relaxed);
+    let sent = sender.join().unwrap();
+    let l = r.command_latency;
+    eprintln!("real-time command latency, commands mid-run: {l:?}");
+    assert!(r.commands_applied >= 10, "{r:?}");
+    // One may be in flight at the end, and two taken in within one publish period (after a
+    // stall of the machine longer than 37 ms) are measured once.
+    assert!(
+        2 * l.commands >= r.commands_applied && l.commands <= r.commands_applied,
+        "{l:?} of {}",
+        r.commands_applied
+    );
+    assert!(sent >= r.commands_applied);
+    let (s0, s1) = (l.steps_min.unwrap(), l.steps_max.unwrap());
+    assert!(1 <= s0 && s0 <= s1 && s1 <= D, "{l:?}");
+    let period_us = 1e6 / STEP_HZ as f64;
+    let late_us = r.jitter_max_ns.unwrap() as f64 * 1e-3;
+    assert!(
+        l.us_max.unwrap() <= s1 as f64 * period_us + late_us + 1_000.0,
+        "{l:?}"
+    );
+    assert!(l.us_min.unwrap() <= l.us_mean.unwrap() && l.us_mean <= l.us_max);
+}
+
 /// A step longer than the period (150 µs at 10 kHz) overruns every deadline, and every
 /// contact frame goes out after its step's period: all counted late; STATUS frames are not
 /// contact frames and are not.

@@ -79,8 +79,8 @@ pub enum Command {
     Rig(hil::RigArgs),
     /// Decode the railslip frames of a `candump -L` log into JSON lines.
     Decode(can::DecodeArgs),
-    /// The step-time distribution on this machine, and whether a step rate fits with a
-    /// margin of two.
+    /// The step-time distribution on this machine beside its own wake-up latency at the
+    /// step period, and whether a step rate fits with a margin of two.
     Budget(budget::BudgetArgs),
     /// Build the plant as an FMI 3.0 co-simulation FMU (model description, binary,
     /// scenario).
