@@ -540,7 +540,7 @@ fn real_time_commands_are_reflected_within_one_publish_period() {
         let mut sent = 0u64;
         while !d2.load(Ordering::Relaxed) {
             thread::sleep(std::time::Duration::from_micros(37_000));
-            let mu = if sent % 2 == 0 { 0.25 } else { 0.3 };
+            let mu = if sent.is_multiple_of(2) { 0.25 } else { 0.3 };
             c_end
                 .send(&encode_friction(mu, 0.2, Format::Classic))
                 .unwrap();
