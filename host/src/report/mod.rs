@@ -26,17 +26,19 @@ pub fn calibrated() -> Vec<(String, String)> {
         ),
         (
             format!("wagon.centre_bowl.mu = {CALIBRATED_CENTRE_BOWL_MU}"),
-            "low end of the documented dry range 0.2–0.4. With 0.4 the bogie rotation \
-             resistance makes the trailing wheelset slip on the 240 m curve (5 of 8 wheels \
-             in a sweep of wedge μ 0.3/0.4 × side-bearer preload 20/30 kN) and the leading \
-             one slip over 1.6–13 m on the 420 m curve; 0.2 separates leading from trailing \
-             as the paper's Figure 3 does."
+            "low end of the documented dry range 0.2–0.4, chosen on the 1:20 cone wheel at \
+             32 modes, where 0.4 made the trailing wheelset slip on the 240 m curve. Checked \
+             at the default (docs/bogie-parameters.md): with the wedge at 0.4 the trailing \
+             wheels stick on the 240 m curve at 0.2 and 0.3, and wheelset 4's low wheel \
+             slides at 0.4; no wheel slips on the 420 m curve at any of them."
                 .into(),
         ),
         (
             format!("wagon.wedge.mu = {CALIBRATED_WEDGE_MU}"),
-            "top of the documented 0.3–0.4 range: fewer micro-slips of the leading wheelset \
-             on the 420 m curve (4 against 19 events at side-bearer preload 20 kN)."
+            "top of the documented 0.3–0.4 range, chosen on the 1:20 cone wheel at 32 modes \
+             for fewer micro-slips of the leading wheelset on the 420 m curve (4 against 19 \
+             events). Checked at the default: 0.3 keeps the trailing wheels sticking at \
+             centre-bowl μ 0.2 but not at 0.3 or 0.4."
                 .into(),
         ),
     ]

@@ -394,7 +394,10 @@ mod tests {
         let mut s = WheelStats::default();
         s.observe(&wheel(true, 0.3, 0.3), -0.1, 0.1, Place::Off);
         s.observe(&wheel(true, 0.3, 0.3), 0.0, 0.1, Place::Junction);
-        assert_eq!(s.summary(1, "low", 1000.0, 13.9, 0.695, true).slip_events, 0);
+        assert_eq!(
+            s.summary(1, "low", 1000.0, 13.9, 0.695, true).slip_events,
+            0
+        );
     }
 
     #[test]
