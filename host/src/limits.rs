@@ -11,6 +11,7 @@
 //! | [`STEPS`]: simulation steps of one run | 10⁹ (10⁵ s at h = 10⁻⁴ s) | `RAILSLIP_MAX_STEPS` |
 //! | [`MEMORY_MIB`]: a run's record and arc series | 4096 MiB | `RAILSLIP_MAX_MEMORY_MIB` |
 //! | [`CASES`]: cases of one sweep | 100 000 | `RAILSLIP_MAX_CASES` |
+//! | [`INPUT_MIB`]: one input file (scenario, profile, snapshot, CAN log) | 256 MiB | `RAILSLIP_MAX_INPUT_MIB` |
 //!
 //! Profiles have a physical bound instead ([`crate::contact_table::profile::MAX_EXTENT_M`]).
 
@@ -48,6 +49,52 @@ pub const CASES: Limit = Limit {
     env: "RAILSLIP_MAX_CASES",
     unit: "cases",
 };
+
+/// One input file read whole (a scenario, a profile, a snapshot, a candump log), MiB: a
+/// device such as `/dev/zero` or a runaway pipe never ends, so reading stops here.
+pub const INPUT_MIB: Limit = Limit {
+    default: 256,
+    env: "RAILSLIP_MAX_INPUT_MIB",
+    unit: "MiB",
+};
+
+/// Reads the whole of `path` (a file, a pipe or a device), at most [`INPUT_MIB`].
+///
+/// # Errors
+///
+/// The reading's own error, [`std::io::ErrorKind::FileTooLarge`] when there is more, or
+/// an invalid limit variable.
+pub fn read_input(path: &std::path::Path) -> std::io::Result<Vec<u8>> {
+    use std::io::Read;
+    let limit_mib = INPUT_MIB.value().map_err(std::io::Error::other)?;
+    let limit = limit_mib.saturating_mul(1 << 20);
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)?
+        .take(limit.saturating_add(1))
+        .read_to_end(&mut bytes)?;
+    if bytes.len() as u64 > limit {
+        let message = format!(
+            "larger than {limit_mib} MiB, the limit for one input file (set {} to raise it)",
+            INPUT_MIB.env
+        );
+        return Err(std::io::Error::new(std::io::ErrorKind::FileTooLarge, message));
+    }
+    Ok(bytes)
+}
+
+/// [`read_input`] as UTF-8 text.
+///
+/// # Errors
+///
+/// As [`read_input`], and [`std::io::ErrorKind::InvalidData`] for text that is not UTF-8.
+pub fn read_input_text(path: &std::path::Path) -> std::io::Result<String> {
+    String::from_utf8(read_input(path)?).map_err(|_| {
+        std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            "stream did not contain valid UTF-8",
+        )
+    })
+}
 
 impl Limit {
     /// The value in force: the environment variable's, or the default.

@@ -111,7 +111,7 @@ pub fn save(path: &Path, scenario_toml: &str, plant: &dyn Plant) -> Result<(), H
 /// not a snapshot file, other version, truncated, corrupt, scenario not UTF-8.
 pub fn load(path: &Path) -> Result<(String, Vec<u8>), HostError> {
     let name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|source| SnapshotFileError::Read {
+    let bytes = crate::limits::read_input(path).map_err(|source| SnapshotFileError::Read {
         path: name.clone(),
         source,
     })?;

@@ -372,3 +372,22 @@ fn help_still_works_after_the_hyphen_values_change() {
     assert!(out.status.success());
     assert!(String::from_utf8_lossy(&out.stdout).contains("--output-hz"));
 }
+
+/// An input that never ends (a device such as `/dev/zero`) is read up to the input-file
+/// limit and refused there with one line naming the limit, whatever reads it: a scenario,
+/// a profile, a snapshot, a candump log. Nothing is written.
+#[test]
+fn endless_input_files_are_refused_at_the_input_limit() {
+    let dir = scratch("endless");
+    let out = dir.join("out");
+    let out = out.to_str().unwrap();
+    for args in [
+        vec!["run", "/dev/zero", "--out", out],
+        vec!["run", "--resume", "/dev/zero", "--out", out],
+        vec!["contact", "table", "--wheel", "/dev/zero"],
+        vec!["decode", "/dev/zero"],
+    ] {
+        refused(&dir, &[], &args, &["256 MiB", "RAILSLIP_MAX_INPUT_MIB"]);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -186,7 +186,7 @@ impl Profile {
     /// [`ProfileError`] when the file cannot be read, or as [`parse_any`](Self::parse_any).
     pub fn read(path: &Path, body: Body) -> Result<Self, ProfileError> {
         let source = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| ProfileError {
+        let text = crate::limits::read_input_text(path).map_err(|e| ProfileError {
             path: source.clone(),
             line: None,
             message: format!("cannot read: {e}"),

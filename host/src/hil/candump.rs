@@ -7,7 +7,6 @@
 //! (remote) or `<id>##<flags><hex>` (CAN FD, flags nibble BRS = 1, ESI = 2). Error frames
 //! (`CAN_ERR_FLAG` in the id) are not railslip frames and are skipped with the others.
 
-use std::fs;
 use std::io::Write;
 use std::path::Path;
 
@@ -172,7 +171,7 @@ fn hex_digit(b: u8) -> Option<u8> {
 /// naming the first bad line (malformed, or not UTF-8 text).
 pub fn read(path: &Path) -> Result<Vec<LogFrame>, HilError> {
     let name = path.display().to_string();
-    let bytes = fs::read(path).map_err(|source| HilError::LogRead {
+    let bytes = crate::limits::read_input(path).map_err(|source| HilError::LogRead {
         path: name.clone(),
         source,
     })?;

@@ -101,7 +101,7 @@ impl Scenario {
             };
             return Err(ScenarioError::whole(&origin, what).into());
         }
-        let text = std::fs::read_to_string(path).map_err(|e| {
+        let text = crate::limits::read_input_text(path).map_err(|e| {
             ScenarioError::whole(name_or_file, format!("cannot read the file: {e}"))
         })?;
         Ok(Self::parse(&text, name_or_file)?)
