@@ -47,6 +47,13 @@ pub const fn pattern(n: usize, bays: usize) -> Option<(usize, f64)> {
 /// `out[f][n] −= (ΦᵀΦ·x[f])[n]` for `F` fields at once, with Φ the sine modes at the
 /// sleepers of a window of `bays` bays (module doc): the generalised forces of sleepers
 /// that push back with `−(Φ·x[f])ⱼ` each. O(F·MODES).
+///
+/// The modes come in blocks of N − 1 between the pinned-pinned modes kN: block k (modes
+/// kN + 1 … kN + N − 1) maps onto the patterns 1 … N − 1 in order with σ = +1 for even k,
+/// and in reverse with σ = −1 for odd k. Fold and unfold run block by block over
+/// contiguous slices (no per-mode `n mod 2N`, so they vectorise); each pattern still adds
+/// its aliases in mode order, so the sums are those of the per-mode definition, bit for
+/// bit.
 #[inline]
 pub fn subtract_sleeper_gram<const MODES: usize, const F: usize>(
     bays: usize,
@@ -59,17 +66,41 @@ pub fn subtract_sleeper_gram<const MODES: usize, const F: usize>(
     for (x, out) in x.iter().zip(out) {
         let mut folded = [0.0; MODES];
         folded[..own].copy_from_slice(&x[..own]);
-        for (i, xi) in x.iter().enumerate().skip(own) {
-            if let Some((p, sign)) = pattern(i + 1, bays) {
-                folded[p - 1] += sign * xi;
+        for (k, start) in (bays..MODES).step_by(bays.max(1)).enumerate() {
+            // Block k + 1: modes start + 1 … start + N − 1, at indices start … start + N − 2.
+            let block = &x[start..(start + own).min(MODES)];
+            let len = block.len();
+            if k % 2 == 0 {
+                // Odd block: patterns N − 1 down to N − len, σ = −1.
+                for (f, xi) in folded[own - len..own].iter_mut().rev().zip(block) {
+                    *f -= xi;
+                }
+            } else {
+                for (f, xi) in folded[..len].iter_mut().zip(block) {
+                    *f += xi;
+                }
             }
         }
-        for (o, f) in out[..own].iter_mut().zip(&folded[..own]) {
-            *o -= half_bays * f;
+        // NOTE: (N/2)·X(p) once per pattern; the unfold subtracts it σ-signed (σ = −1
+        // adds, which is the same bits as subtracting −(N/2)·X(p)).
+        let mut scaled = [0.0; MODES];
+        for (s, f) in scaled[..own].iter_mut().zip(&folded[..own]) {
+            *s = half_bays * f;
         }
-        for (i, o) in out.iter_mut().enumerate().skip(own) {
-            if let Some((p, sign)) = pattern(i + 1, bays) {
-                *o -= sign * (half_bays * folded[p - 1]);
+        for (o, s) in out[..own].iter_mut().zip(&scaled[..own]) {
+            *o -= s;
+        }
+        for (k, start) in (bays..MODES).step_by(bays.max(1)).enumerate() {
+            let block = &mut out[start..(start + own).min(MODES)];
+            let len = block.len();
+            if k % 2 == 0 {
+                for (o, s) in block.iter_mut().zip(scaled[own - len..own].iter().rev()) {
+                    *o += s;
+                }
+            } else {
+                for (o, s) in block.iter_mut().zip(&scaled[..len]) {
+                    *o -= s;
+                }
             }
         }
     }
