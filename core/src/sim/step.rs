@@ -113,12 +113,15 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
         for w in WheelsetId::ALL {
             let track_state = &frames.bodies.wheelsets[w.index()];
             let x_m = track_state.s_m;
-            let shapes = self
-                .track
-                .point_shapes(x_m)
-                .map_err(|_| Divergence::OutsideWindow {
-                    wheel: w.wheel(dof::Side::Left),
-                })?;
+            // NOTE: the window check first and the shapes built in place: through
+            // `point_shapes`'s `Result` they were copied once more (2 KiB at 128 modes).
+            let xi_m =
+                self.track
+                    .window_coordinate_m(x_m)
+                    .map_err(|_| Divergence::OutsideWindow {
+                        wheel: w.wheel(dof::Side::Left),
+                    })?;
+            let shapes = PointShapes::at(xi_m, self.track.window_length_m());
             let cond = self.running_conditions(track_state.curvature_per_m);
             // NOTE: one flexibility per wheelset: both rails have the same modes.
             let flexibility = self.track.point_flexibility_per_kg(&shapes);

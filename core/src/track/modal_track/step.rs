@@ -7,7 +7,7 @@ use crate::track::aliasing;
 use crate::track::error::TrackError;
 use crate::track::moving_window::jump_due;
 use crate::track::newmark::{BETA, GAMMA};
-use crate::track::state::{FIELDS, PointLoad};
+use crate::track::state::PointLoad;
 
 impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
     /// Stage 1, predict: q̃ = q + h q̇ + h²/4 q̈, q̃̇ = q̇ + h/2 q̈ (in place). O(MODES)
@@ -16,19 +16,14 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
         let h = self.params.time_step_s;
         let (hq, hv) = (BETA * h * h, GAMMA * h);
         let st = &mut self.state;
-        for ((qr, vr), ar) in st
-            .displacement
-            .values
-            .iter_mut()
-            .zip(st.velocity.values.iter_mut())
-            .zip(st.acceleration.values.iter())
-        {
-            for ((qf, vf), af) in qr.iter_mut().zip(vr.iter_mut()).zip(ar.iter()) {
-                for ((q, v), a) in qf.iter_mut().zip(vf.iter_mut()).zip(af.iter()) {
-                    *q += h * *v + hq * *a;
-                    *v += hv * *a;
-                }
-            }
+        // NOTE: one flat loop over every rail, field and mode (the same operations on each
+        // value): the nested per-rail, per-field loops cost twice the instructions.
+        let q = st.displacement.values.as_flattened_mut().as_flattened_mut();
+        let v = st.velocity.values.as_flattened_mut().as_flattened_mut();
+        let a = st.acceleration.values.as_flattened().as_flattened();
+        for ((q, v), a) in q.iter_mut().zip(v.iter_mut()).zip(a.iter()) {
+            *q += h * *v + hq * *a;
+            *v += hv * *a;
         }
         self.predicted = true;
     }
@@ -98,14 +93,11 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
             let [ql, qv, qp, qy, qt] = q;
             let [vl, vv, vp, vy, vt] = v;
             let [al, av, ap, ay, at] = a;
-            let [fl, fv, fp, fy, ft] = &*f;
+            let [fl, fv, fp, fy, ft] = f;
             let c = Newmark { hq, hv, alpha };
             c.bending(&self.vertical, [qv, qp], [vv, vp], [av, ap], [fv, fp]);
             c.bending(&self.lateral, [ql, qy], [vl, vy], [al, ay], [fl, fy]);
             c.torsion(&self.torsion, qt, vt, at, ft);
-            // NOTE: cleared rail by rail: one memset of the whole load is a `rep stos` on
-            // x86_64, which callgrind counts per byte.
-            *f = [[0.0; MODES]; FIELDS];
         }
         self.predicted = false;
     }
@@ -166,14 +158,17 @@ struct Newmark {
 
 impl Newmark {
     /// Bending group (displacement, rotation) of every mode: r = Q − K_b(q̃ + αq̃̇),
-    /// q̈ = S⁻¹r, q = q̃ + βh²q̈, q̇ = q̃̇ + γhq̈.
+    /// q̈ = S⁻¹r, q = q̃ + βh²q̈, q̇ = q̃̇ + γhq̈. Clears the load Q as it reads it.
+    // NOTE: clearing in this loop costs one store per value; a separate clear of the load
+    // was a memset, a `rep stos` on x86_64 for 128 modes, which callgrind counts per byte
+    // (10 k instructions a step).
     fn bending<const MODES: usize>(
         &self,
         b: &BendingSolve<MODES>,
         [q1, q2]: [&mut [f64; MODES]; 2],
         [v1, v2]: [&mut [f64; MODES]; 2],
         [a1, a2]: [&mut [f64; MODES]; 2],
-        [f1, f2]: [&[f64; MODES]; 2],
+        [f1, f2]: [&mut [f64; MODES]; 2],
     ) {
         let [s11, s12, s22] = &b.inverse;
         for n in 0..MODES {
@@ -183,6 +178,8 @@ impl Newmark {
             let r1 = f1[n] - (b.stiffness_dd_n_per_m[n] * x1 + b.stiffness_dr_n_per_rad[n] * x2);
             let r2 =
                 f2[n] - (b.stiffness_dr_n_per_rad[n] * x1 + b.stiffness_rr_n_m_per_rad[n] * x2);
+            f1[n] = 0.0;
+            f2[n] = 0.0;
             let acc1 = s11[n] * r1 + s12[n] * r2;
             let acc2 = s12[n] * r1 + s22[n] * r2;
             a1[n] = acc1;
@@ -194,18 +191,19 @@ impl Newmark {
         }
     }
 
-    /// Torsion of every mode, as [`Self::bending`] with 1 × 1 blocks.
+    /// Torsion of every mode, as [`Self::bending`] with 1 × 1 blocks (and the load cleared).
     fn torsion<const MODES: usize>(
         &self,
         t: &TorsionSolve<MODES>,
         q: &mut [f64; MODES],
         v: &mut [f64; MODES],
         a: &mut [f64; MODES],
-        f: &[f64; MODES],
+        f: &mut [f64; MODES],
     ) {
         for n in 0..MODES {
             let x = q[n] + self.alpha * v[n];
             let acc = (f[n] - t.stiffness_n_m_per_rad[n] * x) * t.inverse[n];
+            f[n] = 0.0;
             a[n] = acc;
             q[n] += self.hq * acc;
             v[n] += self.hv * acc;
