@@ -17,7 +17,8 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
         let (hq, hv) = (BETA * h * h, GAMMA * h);
         let st = &mut self.state;
         // NOTE: one flat loop over every rail, field and mode (the same operations on each
-        // value): the nested per-rail, per-field loops cost twice the instructions.
+        // value): the nested per-rail, per-field loops cost a quarter more instructions at
+        // 128 modes.
         let q = st.displacement.values.as_flattened_mut().as_flattened_mut();
         let v = st.velocity.values.as_flattened_mut().as_flattened_mut();
         let a = st.acceleration.values.as_flattened().as_flattened();
