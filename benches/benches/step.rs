@@ -9,6 +9,11 @@
 //! simulated seconds per wall second, of each; and their ratio, which is what this machine
 //! can measure stably. The design target is 20× real time on one core.
 //!
+//! Roofline: each plant's floating-point operations per step (`railslip_benches::flops`,
+//! counted from the code) over its median time, against one core's peak at the clock
+//! /proc/cpuinfo reports (8 flops per cycle for this SSE2, FMA-free build on a Zen 3
+//! core; see `flops::PEAK_FLOPS_PER_CYCLE`).
+//!
 //! `cargo bench -p railslip-benches --bench step`
 
 use std::hint::black_box;
@@ -16,6 +21,7 @@ use std::time::Instant;
 
 use railslip::contact_table::{Profile, TableOptions, build};
 use railslip::scenario::spec::{SCENARIO_MODES, SCENARIO_STEP_S};
+use railslip_benches::flops;
 use railslip_core::contact::table::ContactTable;
 use railslip_core::sim::{PaperSim, SimParams, Simulation};
 
@@ -26,6 +32,7 @@ const BATCHES: usize = 8;
 trait Stepper {
     fn batch(&mut self) -> f64;
     fn step_s(&self) -> f64;
+    fn modes(&self) -> usize;
 }
 
 impl<const M: usize> Stepper for Simulation<M, 29> {
@@ -39,6 +46,20 @@ impl<const M: usize> Stepper for Simulation<M, 29> {
     fn step_s(&self) -> f64 {
         self.params().step_s
     }
+    fn modes(&self) -> usize {
+        M
+    }
+}
+
+/// Bays of the window (29 sleepers).
+const BAYS: usize = 30;
+
+/// The core clock /proc/cpuinfo reports, Hz (the first core's), if any.
+fn clock_hz() -> Option<f64> {
+    let info = std::fs::read_to_string("/proc/cpuinfo").ok()?;
+    let line = info.lines().find(|l| l.starts_with("cpu MHz"))?;
+    let mhz: f64 = line.split(':').nth(1)?.trim().parse().ok()?;
+    Some(mhz * 1e6)
 }
 
 /// A plant at `modes` and `step_s`, warmed up onto the curve, where the contacts work
@@ -84,6 +105,7 @@ fn main() {
             times_ns[k].push(p.batch());
         }
     }
+    let clock = clock_hz();
     let mut realtime = [0.0; 2];
     for (k, (name, p)) in plants.iter().enumerate() {
         let t = &mut times_ns[k];
@@ -102,6 +124,25 @@ fn main() {
                 "; design target 20×: missed"
             }
         );
+        let ops = flops::per_step(p.modes(), BAYS);
+        let achieved = ops as f64 / (median * 1e-9);
+        print!(
+            "  flops/step {ops} ({} modal, exact; the rest estimated), {:.2} GFLOP/s",
+            flops::modal_per_step(p.modes(), BAYS),
+            achieved * 1e-9
+        );
+        match clock {
+            Some(hz) => {
+                let peak = hz * flops::PEAK_FLOPS_PER_CYCLE as f64;
+                println!(
+                    " = {:.1} % of one core's peak ({:.1} GFLOP/s at {:.2} GHz)",
+                    100.0 * achieved / peak,
+                    peak * 1e-9,
+                    hz * 1e-9
+                );
+            }
+            None => println!(" (no clock in /proc/cpuinfo: no peak)"),
+        }
     }
     println!(
         "the default costs {:.2}× the 32-mode plant per simulated second",
