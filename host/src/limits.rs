@@ -77,7 +77,10 @@ pub fn read_input(path: &std::path::Path) -> std::io::Result<Vec<u8>> {
             "larger than {limit_mib} MiB, the limit for one input file (set {} to raise it)",
             INPUT_MIB.env
         );
-        return Err(std::io::Error::new(std::io::ErrorKind::FileTooLarge, message));
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::FileTooLarge,
+            message,
+        ));
     }
     Ok(bytes)
 }
