@@ -258,14 +258,21 @@ proptest! {
         let t = Small::new(params()).unwrap();
         let (x, y) = (modal_from::<32>(&ux), modal_from::<32>(&uy));
         let (mut kx, mut ky) = (ModalVector::ZERO, ModalVector::ZERO);
+        // NOTE: yᵀKx and xᵀKy may cancel far below their terms, so the rounding bound is
+        // relative to ‖y‖·‖Kx‖ (Cauchy–Schwarz bounds every term's sum), not to the result.
+        let scale = |u: &ModalVector<32>, v: &ModalVector<32>| {
+            libm::sqrt(u.dot(u)) * libm::sqrt(v.dot(v))
+        };
         t.apply_stiffness(&x, &mut kx);
         t.apply_stiffness(&y, &mut ky);
         let (a, b) = (y.dot(&kx), x.dot(&ky));
-        prop_assert!((a - b).abs() <= 1e-12 * a.abs().max(b.abs()), "{a} {b}");
+        let tol = 1e-12 * scale(&y, &kx).max(scale(&x, &ky));
+        prop_assert!((a - b).abs() <= tol, "{a} {b}");
         t.apply_damping(&x, &mut kx);
         t.apply_damping(&y, &mut ky);
         let (a, b) = (y.dot(&kx), x.dot(&ky));
-        prop_assert!((a - b).abs() <= 1e-12 * a.abs().max(b.abs()), "{a} {b}");
+        let tol = 1e-12 * scale(&y, &kx).max(scale(&x, &ky));
+        prop_assert!((a - b).abs() <= tol, "{a} {b}");
         // Positive definite on a random vector.
         t.apply_stiffness(&x, &mut kx);
         prop_assert!(x.dot(&kx) > 0.0);
