@@ -53,7 +53,7 @@ fn hertz_circle_matches_closed_form() {
 }
 
 /// Wheel R = 0.425 m, conical tread, rail crown R300: θ ≈ 80°, so the ellipse is longer
-/// in the rolling direction with m/n ≈ 1.26 (physics-data.md §3.1, table m/n at 80°).
+/// in the rolling direction with m/n ≈ 1.26 (docs/models.md §3.1, table m/n at 80°).
 #[test]
 fn hertz_tread_contact_is_long_in_rolling_direction() {
     let v = railslip_json(&[
@@ -70,13 +70,13 @@ fn hertz_tread_contact_is_long_in_rolling_direction() {
     ]);
     let ratio = num(&v, "a_m") / num(&v, "b_m");
     assert!((ratio - 1.26).abs() < 0.02, "a/b = {ratio}");
-    // Linearised stiffness about 1.5e9 N/m at 130 kN (physics-data.md §3.1), ±10 %.
+    // Linearised stiffness about 1.5e9 N/m at 130 kN (docs/models.md §3.1), ±10 %.
     let k = num(&v, "stiffness_n_per_m");
     assert!((k / 1.5e9 - 1.0).abs() < 0.10, "k = {k}");
 }
 
 /// Kalker 1990 Table E.3 at ν = 0.25, a/b = 0.5: 3.62, 3.01, 0.929, 1.93 (C33 via
-/// physics-data.md §3.2); the CLI must print the table value at a grid point.
+/// docs/models.md §3.2); the CLI must print the table value at a grid point.
 #[test]
 fn kalker_grid_point_matches_table() {
     let v = railslip_json(&[

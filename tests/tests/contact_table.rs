@@ -140,7 +140,7 @@ fn tables_are_mirror_symmetric() {
 
 #[test]
 fn worn_conicity_is_clearly_above_new() {
-    // physics-data.md §5: new 1:20 ≈ 0.05; worn hollow 0.3–0.6 [L]; the shipped worn wheel,
+    // docs/parameters.md §5: new 1:20 ≈ 0.05; worn hollow 0.3–0.6 [L]; the shipped worn wheel,
     // shaped to meet the rigid-bogie requirement, gives 0.266 (host/profiles/README.md).
     let new = railslip_json(&["contact", "table", "--wheel", "cone"])["equivalent_conicity"]
         .as_f64()

@@ -112,7 +112,7 @@ fn pinned_pinned_frequencies_match_the_closed_form_timoshenko_values() {
             );
         }
     }
-    // physics-data.md §4 table: 844 / 416 Hz for AS 60 at 0.685 m (rounded to 1 Hz).
+    // docs/models.md §4 table: 844 / 416 Hz for AS 60 at 0.685 m (rounded to 1 Hz).
     let m = model(128, 32);
     let v = ta::pinned_pinned(
         &m,
@@ -130,7 +130,7 @@ fn pinned_pinned_frequencies_match_the_closed_form_timoshenko_values() {
 
 #[test]
 fn pinned_pinned_follows_the_sleeper_spacing() {
-    // physics-data.md §4: 1046 Hz vertical, 537 Hz lateral at 0.600 m; 815 Hz at 0.700 m.
+    // docs/models.md §4: 1046 Hz vertical, 537 Hz lateral at 0.600 m; 815 Hz at 0.700 m.
     for (spacing, v_hz, l_hz) in [(0.600, 1046.0, 537.0), (0.700, 815.0, 399.0)] {
         let p = TrackParams {
             sleeper_spacing_m: spacing,
@@ -216,7 +216,7 @@ fn deflection_is_larger_at_midspan_than_above_a_sleeper() {
 /// The full-track resonance: the global maximum of the vertical receptance (20–2000 Hz)
 /// lies in 50–300 Hz and within 25 % of the one-layer estimate √(k_f/ρA)/2π = 191 Hz. A
 /// one-layer model has no sleeper mass, so the resonance is the rail mass on the support
-/// rather than the 50–150 Hz of a track with sleepers on ballast (physics-data.md §4); the
+/// rather than the 50–150 Hz of a track with sleepers on ballast (docs/models.md §4); the
 /// heavy support damping (ζ ≈ 0.3) pulls the receptance peak below the undamped value.
 #[test]
 fn receptance_shows_the_full_track_resonance() {
@@ -243,7 +243,7 @@ fn receptance_shows_the_full_track_resonance() {
             "{at:?}: {} Hz vs {estimate} Hz",
             f[i]
         );
-        // Static receptance in physics-data.md §4's 0.5–1.5e-8 m/N.
+        // Static receptance in docs/models.md §4's 0.5–1.5e-8 m/N.
         assert!((0.5e-8..=1.5e-8).contains(&h[0]), "{}", h[0]);
     }
 }

@@ -7,7 +7,7 @@
 //! unbalanced (uncompensated) lateral acceleration
 //!
 //! ```text
-//! a_u = V² κ cos φ − g sin φ                       (physics-data.md §7, canted-plane form)
+//! a_u = V² κ cos φ − g sin φ                       (docs/models.md §7, canted-plane form)
 //! ```
 //!
 //! It vanishes at the equilibrium inclination `tan φ_eq = V² κ / g`, i.e. at the equilibrium
@@ -18,7 +18,7 @@
 //! These are the exact canted-plane forms, consistent with each other (`a_u(V_eq) = 0`,
 //! `h_eq(V_eq) = h`). The usual small-angle forms `h_eq = b_c V²κ/g`, `a_u = V²κ − g h/b_c`
 //! differ by `O(φ²)`: on the paper's curve by 0.3 mm of cant and 0.0015 m/s², which is what
-//! separates the two in the physics-data.md §7 table (computed with the small-angle forms).
+//! separates the two in the docs/models.md §7 table (computed with the small-angle forms).
 //!
 //! # Units and signs
 //!
@@ -30,7 +30,7 @@ use super::cant::cant_angle_rad;
 /// Gravitational acceleration used for curve balance and for the gravity terms of the curve,
 /// m/s².
 ///
-/// 9.81 is the value the physics-data.md §7 balance table was computed with: with the
+/// 9.81 is the value the docs/models.md §7 balance table was computed with: with the
 /// small-angle forms it reproduces every entry of the table to its last digit, while standard
 /// gravity 9.80665 gives 43.1 km/h for the equilibrium speed at b_c = 1.065 m (table: 43.2)
 /// and 9.80 gives 0.206 m/s² for the unbalanced acceleration (table: 0.205); a test pins this.
@@ -99,7 +99,7 @@ mod tests {
     const KAPPA: f64 = 1.0 / 240.0;
     const CANT_M: f64 = 0.065;
 
-    /// physics-data.md §7 at 50 km/h: (b_c, h_eq mm, deficiency mm, a_u m/s², V_eq km/h).
+    /// docs/models.md §7 at 50 km/h: (b_c, h_eq mm, deficiency mm, a_u m/s², V_eq km/h).
     const TABLE: [(f64, f64, f64, f64, f64); 2] = [
         (1.065, 87.0, 22.0, 0.205, 43.2),
         (1.135, 93.0, 28.0, 0.242, 41.8),

@@ -2,7 +2,7 @@
 //!
 //! The outer rail is raised by the cant `h` over the inner one; measured over the cant base
 //! `b_c` (the distance between the two rails' reference points), the track plane is inclined
-//! by `φ = asin(h / b_c)` (physics-data.md §7; ORVD `TRACK_GEOMETRY_AND_FRAMES.en.md` §3.4 uses
+//! by `φ = asin(h / b_c)` (docs/models.md §7; ORVD `TRACK_GEOMETRY_AND_FRAMES.en.md` §3.4 uses
 //! the same definition). On a transition the cant ramps linearly with the curvature,
 //! `h(s) = h_arc · κ(s)/κ_arc`, so the ramp rate is `dh/ds = h_arc / L_t` (1.3 mm/m on the
 //! paper's curve) and the roll rate at speed V is `dφ/dt = V (dh/ds) / (b_c cos φ)`.

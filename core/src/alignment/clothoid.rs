@@ -11,7 +11,7 @@
 //!
 //! (termwise integration of the cosine and sine series; A&S 1964 §7.3, with
 //! `x = √(πRL) C(s/√(πRL))`). The leading terms are `x ≈ s − s⁵/(40R²L²)`,
-//! `y ≈ s³/(6RL) − s⁷/(336R³L³)` (physics-data.md §7).
+//! `y ≈ s³/(6RL) − s⁷/(336R³L³)` (docs/models.md §7).
 //!
 //! [`FRESNEL_TERMS`] terms are summed, always all of them: for `ψ ≤ π/2` (the largest
 //! transition deflection [`super::Alignment`] accepts) the first omitted term is below 2e-21
@@ -67,7 +67,7 @@ mod tests {
         let (x, y) = local_xy(50.0, 240.0 * 50.0);
         assert!((x - 49.945_773_775_021_465_65).abs() < 1e-13);
         assert!((y - 1.734_766_003_353_336_485_5).abs() < 1e-13);
-        // physics-data §7 gives y = 1.736 m: that is the cubic term s³/(6RL) = 1.73611 m. The
+        // docs/models.md §7 gives y = 1.736 m: that is the cubic term s³/(6RL) = 1.73611 m. The
         // next term, −s⁷/(336R³L³) = −1.3457 mm, brings it to within the third term
         // (s ψ⁵/1320 = 4.6e-7 m) of the exact value.
         let cubic = 50.0_f64.powi(3) / (6.0 * 240.0 * 50.0);

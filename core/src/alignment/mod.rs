@@ -12,11 +12,11 @@
 //!
 //! - **Transition** (clothoid): curvature linear in the distance σ into it,
 //!   `κ = σ/(R L_t)`, so the heading is `ψ = σ²/(2R L_t)` and the offset from the tangent
-//!   `y ≈ σ³/(6R L_t)` (physics-data.md §7), computed exactly by the Fresnel series
+//!   `y ≈ σ³/(6R L_t)` (docs/models.md §7), computed exactly by the Fresnel series
 //!   (`clothoid.rs`).
 //! - **Cant** ramps linearly with the curvature over the transition, `h = h_arc σ/L_t`
 //!   (1.3 mm/m on the paper's curve), and the track plane rolls by `φ = asin(h/b_c)`
-//!   (`cant.rs`; physics-data.md §7, as in ORVD).
+//!   (`cant.rs`; docs/models.md §7, as in ORVD).
 //! - **Arc**: the exact circle. **Exit**: the entry transition mirrored.
 //! - **Balance** (`balance.rs`): equilibrium cant, cant deficiency, unbalanced lateral
 //!   acceleration `V²κ cos φ − g sin φ` in the canted plane and equilibrium speed, with
@@ -42,7 +42,7 @@
 //!
 //! # Sources
 //!
-//! The paper, §3; physics-data.md §1.2 (cant base) and §7 (clothoid, cant ramp, balance
+//! The paper, §3; docs/parameters.md §1.2 (cant base) and docs/models.md §7 (clothoid, cant ramp, balance
 //! table); Abramowitz & Stegun (1964) §7.3 for the Fresnel series.
 
 mod balance;

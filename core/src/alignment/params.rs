@@ -8,12 +8,12 @@ use crate::{ParamError, ValidRange};
 /// contact points (or rail-head centres) over which the cant `h` is measured.
 ///
 /// 1.135 m = 1065 mm gauge (the paper's figure, §3) + a 70 mm rail head (AS60 head width,
-/// physics-data.md §2.1), following physics-data.md §1.2 (row "contact-point lateral spacing
-/// 2b0") and §7. The alternative [`CANT_BASE_GAUGE_M`] measures cant over the gauge itself;
+/// docs/parameters.md §2.1), following docs/parameters.md §1.2 (row "contact-point lateral spacing
+/// 2b0") and docs/models.md §7. The alternative [`CANT_BASE_GAUGE_M`] measures cant over the gauge itself;
 /// the choice moves the equilibrium cant of the paper's curve from 93 to 87 mm.
 pub const DEFAULT_CANT_BASE_M: f64 = 1.135;
 
-/// Cant base equal to the paper's 1065 mm gauge, in m: the other column of physics-data.md §7.
+/// Cant base equal to the paper's 1065 mm gauge, in m: the other column of docs/models.md §7.
 pub const CANT_BASE_GAUGE_M: f64 = 1.065;
 
 /// Which way the curve turns, seen in the direction of increasing `s`.

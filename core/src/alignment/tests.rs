@@ -81,7 +81,7 @@ fn paper_curve_matches_independent_quadrature() {
 
 #[test]
 fn entry_transition_follows_the_clothoid_closed_forms() {
-    // κ = σ/(RL), ψ = σ²/(2RL), h = 65 mm σ/L, dh/ds = 1.3 mm/m (physics-data §7); tolerances
+    // κ = σ/(RL), ψ = σ²/(2RL), h = 65 mm σ/L, dh/ds = 1.3 mm/m (docs/models.md §7); tolerances
     // are a few ulp of each quantity. y against the cubic σ³/(6RL): the exact offset is smaller
     // by the factor (1 − ψ²/14 + …), so the bound is ψ²/14 relative plus rounding.
     let track = paper();
@@ -101,7 +101,7 @@ fn entry_transition_follows_the_clothoid_closed_forms() {
             "{sigma}: {shortfall}"
         );
     }
-    // End of the transition: ψ = 0.104 rad (physics-data §7, ±0.0005 rounding), exactly L/(2R).
+    // End of the transition: ψ = 0.104 rad (docs/models.md §7, ±0.0005 rounding), exactly L/(2R).
     let end = track.at(100.0);
     assert!((end.heading_rad - 0.104).abs() < 0.0005);
     assert!((end.heading_rad - LT / (2.0 * R)).abs() < 1e-16);
@@ -204,7 +204,7 @@ fn rates_at_fifty_km_h() {
     let s = 75.0;
     // Cant rate V dh/ds = 13.889 × 1.3e-3 m/s, to rounding.
     assert!((track.cant_rate_mps(s, V_MPS) - V_MPS * 1.3e-3).abs() < 1e-17);
-    // physics-data §7: roll rate ≈ 0.016 rad/s at 50 km/h (b_c = 1.135 m), ±0.0005 for its two
+    // docs/models.md §7: roll rate ≈ 0.016 rad/s at 50 km/h (b_c = 1.135 m), ±0.0005 for its two
     // figures; negative (left rail going down) on a left-hand entry. It must be the time
     // derivative of roll_rad: central difference over ±1 mm, tolerance 1e-9 relative.
     let rate = track.roll_rate_rad_per_s(s, V_MPS);
@@ -212,7 +212,7 @@ fn rates_at_fifty_km_h() {
     let ds = 1e-3;
     let numeric = (track.at(s + ds).roll_rad - track.at(s - ds).roll_rad) / (2.0 * ds) * V_MPS;
     assert!((rate / numeric - 1.0).abs() < 1e-9);
-    // Plan-view jerk V³ dκ/ds = 0.223 m/s³ (physics-data §7, ±0.0005).
+    // Plan-view jerk V³ dκ/ds = 0.223 m/s³ (docs/models.md §7, ±0.0005).
     let jerk = V_MPS.powi(3) * track.at(s).curvature_rate_per_m2;
     assert!((jerk - 0.223).abs() < 0.0005, "{jerk}");
     assert_eq!(track.roll_rate_rad_per_s(175.0, V_MPS), 0.0);
@@ -242,7 +242,7 @@ fn right_hand_curve_is_the_mirror_image() {
 
 #[test]
 fn balance_on_the_arc_and_along_the_curve() {
-    // physics-data §7 table values for both cant bases (full check in balance.rs): ±0.5 mm.
+    // docs/models.md §7 table values for both cant bases (full check in balance.rs): ±0.5 mm.
     for (base, h_eq) in [(CANT_BASE_GAUGE_M, 0.087), (DEFAULT_CANT_BASE_M, 0.093)] {
         let track = Alignment::new(CurveParams {
             cant_base_m: base,

@@ -27,7 +27,7 @@
 //! 1/E*  = (1 − ν₁²)/E₁ + (1 − ν₂²)/E₂ = 2(1 − ν²)/E   (same material)
 //! ```
 //!
-//! Equivalently, in the classical table form of physics-data.md §3.1,
+//! Equivalently, in the classical table form of docs/models.md §3.1,
 //! `a' = m [3πN(k₁ + k₂)/(4(A + B))]^{1/3}`, `b' = n […]^{1/3}` with `kᵢ = (1 − νᵢ²)/(πEᵢ)`,
 //! `cos θ = |B − A|/(A + B)`, and `δ = G N^{2/3}` with
 //! `G = (2K/(πm)) [(1.5(1 − ν²)/E)² (A + B)]^{1/3}`. The contact stiffness is
@@ -39,7 +39,7 @@
 //!   0 for a flat direction (a conical tread's transverse radius is infinite), negative for a
 //!   concave one (a hollow-worn tread, a flange root).
 //! - The ellipse is reported in **Kalker's convention**: `a` is the semi-axis in the rolling
-//!   direction and `b` the lateral one, whichever is larger (physics-data.md §3.2). `m ≥ 1 ≥ n`
+//!   direction and `b` the lateral one, whichever is larger (docs/models.md §3.2). `m ≥ 1 ≥ n`
 //!   always refer to the major and minor semi-axes.
 //! - Approach `δ` is the mutual approach of distant points of the two bodies, positive in
 //!   compression. SI throughout: N, m, Pa.
@@ -53,7 +53,7 @@
 //! - The principal planes of wheel and rail coincide (rolling and lateral directions); a
 //!   yawed wheelset's small angle between them is neglected.
 //! - Non-conformal contact only: `A > 0` and `B > 0`. Near-conformal flange-root or worn-tread
-//!   contact (`B → 0`, physics-data.md §5) has a slender ellipse whose Hertz values are only
+//!   contact (`B → 0`, docs/parameters.md §5) has a slender ellipse whose Hertz values are only
 //!   indicative; conformal or saddle contact (`B ≤ 0`) is rejected.
 //!
 //! # Numerics
@@ -72,7 +72,7 @@
 //!
 //! K. L. Johnson, *Contact Mechanics*, Cambridge University Press, 1985, §3.7 eq. (3.58) and
 //! §4.2. The `m`, `n` and `2K/(πm)` tables and the steel constants are from
-//! physics-data.md §3.1; CONTACT's `m_hertz.f90` (eve70a/CONTACT) solves the same equation by
+//! docs/models.md §3.1; CONTACT's `m_hertz.f90` (eve70a/CONTACT) solves the same equation by
 //! bisection.
 
 use core::f64::consts::PI;
@@ -89,13 +89,13 @@ use crate::{ParamError, ValidRange};
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Curvatures {
     /// Wheel curvature in the rolling direction, 1/m: 1/(rolling radius), must be > 0.
-    /// 1/0.425 m for the QR 18-bogie wheel (physics-data.md §1.2).
+    /// 1/0.425 m for the QR 18-bogie wheel (docs/parameters.md §1.2).
     pub wheel_rolling_per_m: f64,
     /// Wheel curvature across the tread at the contact point, 1/m: 0 for a conical tread,
     /// negative for a hollow-worn tread or a flange root (concave toward the rail).
     pub wheel_transverse_per_m: f64,
     /// Rail-head curvature across the rail at the contact point, 1/m: 1/0.3 m for a R300
-    /// crown (UIC60; physics-data.md §2.1, §5), 1/0.013 m or so at the gauge corner.
+    /// crown (UIC60; docs/parameters.md §2.1, §5), 1/0.013 m or so at the gauge corner.
     pub rail_transverse_per_m: f64,
 }
 
@@ -165,14 +165,14 @@ impl Curvatures {
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Elastic {
     /// Young's modulus, Pa. Default 2.06e11 Pa, the low end of the rail-steel range
-    /// 2.06–2.1e11 (physics-data.md §2.1) and the value of its Hertz constants (§3.1).
+    /// 2.06–2.1e11 (docs/parameters.md §2.1) and the value of its Hertz constants (docs/models.md §3.1).
     pub young_pa: f64,
-    /// Poisson's ratio, dimensionless, in [0, 0.5). Default 0.3 (physics-data.md §2.1).
+    /// Poisson's ratio, dimensionless, in [0, 0.5). Default 0.3 (docs/parameters.md §2.1).
     pub poisson: f64,
 }
 
 impl Elastic {
-    /// Wheel and rail steel: E = 2.06e11 Pa, ν = 0.3 (physics-data.md §2.1, §3.1).
+    /// Wheel and rail steel: E = 2.06e11 Pa, ν = 0.3 (docs/parameters.md §2.1, docs/models.md §3.1).
     pub const STEEL: Self = Self {
         young_pa: 2.06e11,
         poisson: 0.3,
@@ -184,7 +184,7 @@ impl Elastic {
     }
 
     /// The shear modulus `G = E / (2(1 + ν))`, in Pa: the modulus of Kalker's creep law
-    /// (Kalker 1967; physics-data.md §3.2), for wheel and rail of the same steel.
+    /// (Kalker 1967; docs/models.md §3.2), for wheel and rail of the same steel.
     pub fn shear_modulus_pa(&self) -> f64 {
         self.young_pa / (2.0 * (1.0 + self.poisson))
     }
@@ -309,7 +309,7 @@ impl HertzContact {
         let major_m_per_n13 =
             libm::cbrt(3.0 * elliptic.d / (2.0 * PI * smaller * contact_modulus_pa));
         let minor_m_per_n13 = major_m_per_n13 * aspect;
-        // [3πN(k₁ + k₂)/(4(A + B))]^{1/3} / N^{1/3}, with k₁ + k₂ = 1/(πE*) (physics-data §3.1).
+        // [3πN(k₁ + k₂)/(4(A + B))]^{1/3} / N^{1/3}, with k₁ + k₂ = 1/(πE*) (docs/models.md §3.1).
         let table_scale = libm::cbrt(3.0 / (4.0 * contact_modulus_pa * (rolling + lateral)));
         // SOURCE: δ = 3NK/(2π a' E*) with a' = major_m_per_n13 · N^{1/3}.
         let approach_m_per_n23 =
@@ -410,12 +410,12 @@ impl HertzContact {
         libm::atan2(2.0 * libm::sqrt(a) * libm::sqrt(b), libm::fabs(b - a))
     }
 
-    /// The Hertz coefficient `m ≥ 1` of the major semi-axis, dimensionless (physics-data §3.1).
+    /// The Hertz coefficient `m ≥ 1` of the major semi-axis, dimensionless (docs/models.md §3.1).
     pub fn m(&self) -> f64 {
         self.m
     }
 
-    /// The Hertz coefficient `n ≤ 1` of the minor semi-axis, dimensionless (physics-data §3.1).
+    /// The Hertz coefficient `n ≤ 1` of the minor semi-axis, dimensionless (docs/models.md §3.1).
     pub fn n(&self) -> f64 {
         self.n
     }
@@ -491,7 +491,7 @@ mod tests {
 
     #[test]
     fn m_and_n_match_the_published_table() {
-        // physics-data.md §3.1 (4 significant figures). Tolerance 0.3 %: against the exact
+        // docs/models.md §3.1 (4 significant figures). Tolerance 0.3 %: against the exact
         // solution (mpmath, next test) the table is off by up to 0.27 % (m at 40°, n at 70°)
         // besides its rounding. Two entries are off by more and get their own bound, checked
         // against the exact solution: n(10°) = 0.319 vs exact 0.3110 (2.5 %) and
@@ -523,7 +523,7 @@ mod tests {
 
     #[test]
     fn approach_factor_matches_the_published_table() {
-        // 2K/(πm), physics-data.md §3.1. Tolerance 0.2 % (4 figures plus the table's own
+        // 2K/(πm), docs/models.md §3.1. Tolerance 0.2 % (4 figures plus the table's own
         // error, ≤ 0.16 % at 1° against the exact solution); the 0.5° entry 0.0807 is 0.63 %
         // below the exact 0.08121 and gets 0.7 %.
         const TABLE: [(f64, f64, f64); 13] = [
@@ -639,7 +639,7 @@ mod tests {
 
     #[test]
     fn steel_constant_matches_physics_data() {
-        // physics-data §3.1: a = m · 1.491e-4 (Nρ)^{1/3} m with ρ = 2/(A + B), for E = 2.06e11
+        // docs/models.md §3.1: a = m · 1.491e-4 (Nρ)^{1/3} m with ρ = 2/(A + B), for E = 2.06e11
         // and ν = 0.3; 1.506e-4 for ν = 0.25. Tolerance: the constants' 4-figure rounding.
         for (poisson, constant) in [(0.3, 1.491e-4), (0.25, 1.506e-4)] {
             let c = Curvatures::from_radii(0.425, f64::INFINITY, 0.3).unwrap();
@@ -684,7 +684,7 @@ mod tests {
 
     #[test]
     fn conical_tread_on_r300_crown() {
-        // physics-data §3.1 cross-check [D]: wheel 0.425 m, conical tread, R300 crown gives
+        // docs/models.md §3.1 cross-check [D]: wheel 0.425 m, conical tread, R300 crown gives
         // θ = 80.1° and m/n ≈ 1.26, longer in the rolling direction. Tolerances: the figures
         // given (±0.05°, ±0.005).
         let h = conical_tread();
@@ -701,10 +701,10 @@ mod tests {
     fn approach_constant_and_stiffness_cross_checks() {
         let h = conical_tread();
         let g = h.approach_constant_m_per_n23();
-        // physics-data §3.1 "Check [D]": G = 4.96e-8 m/N^{2/3} from the exact formula; the
+        // docs/models.md §3.1 "Check [D]": G = 4.96e-8 m/N^{2/3} from the exact formula; the
         // bound is that figure's rounding, ±0.005e-8.
         assert!((g - 4.96e-8).abs() <= 0.005e-8, "G = {g}");
-        // Zhai's empirical conical-tread constant 4.57e-8 R^-0.149 = 5.19e-8 [L]; physics-data
+        // Zhai's empirical conical-tread constant 4.57e-8 R^-0.149 = 5.19e-8 [L]; docs/parameters.md
         // §9 records agreement within 5 %, which this pins.
         let zhai = 4.57e-8 * libm::pow(0.425, -0.149);
         assert!(rel(g, zhai) < 0.05);

@@ -14,7 +14,7 @@
 //!
 //! The Cij are dimensionless functions of g = a/b and Poisson's ratio ν.
 //!
-//! Source: Kalker (1967, 1990); the equations as in physics-data.md §3.2.
+//! Source: Kalker (1967, 1990); the equations as in docs/models.md §3.2.
 //!
 //! # Coefficients
 //!
@@ -26,13 +26,13 @@
 //!   linear in b/a on the b/a grid for g ≥ 1. Both grids end in the same circle row, so the two
 //!   branches meet at g = 1. Grid points return the table value.
 //! - **Interpolation in ν.** Piecewise linear between ν = 0, 0.25 and 0.5. This is the
-//!   scheme of the ν = 0.3 table in physics-data.md ("linear interpolation between 0.25 and
+//!   scheme of the ν = 0.3 table of docs/models.md §3.2 ("linear interpolation between 0.25 and
 //!   0.5"), which it reproduces in all 20 rows. CONTACT's `linrol` instead fits a parabola
 //!   in 1/C through the three ν; that gives values up to ≈ 2.5 % lower at small g (C11(0.1) at
 //!   ν = 0.3: 3.535 against 3.618). Both schemes are defensible. railslip uses the linear
 //!   one, so that the published ν = 0.3 numbers come out exactly.
 //! - **Slender ellipses, g < 0.1 (a ≪ b).** Kalker's asymptotes (from `linrol`; C33 from the
-//!   Zhai-type Python code of physics-data.md §3.3):
+//!   Zhai-type Python code of docs/models.md §3.3):
 //!   C11 = π²/(4(1 − ν)), C22 = π²/4, C23 = π√g/(3(1 − ν))·(1 + ν(ln(16/g) − 5)),
 //!   C33 = π²/(16(1 − ν) g).
 //! - **Slender ellipses, g > 10 (a ≫ b).** With h = b/a = 1/g and Λ = ln(16/h²)
@@ -41,7 +41,7 @@
 //!   C22 = 2π/(h D)·(1 + (1 − ν)(3 − ln 4)/D) with D = (1 − ν)Λ + 2ν,
 //!   C23 = 2π/(3 h^{3/2} E) with E = (1 − ν)Λ − 2 + 4ν,
 //!   C33 = (π/4)·(1 − ν(Λ − 2)/E).
-//! - **C33 for g > 10 is railslip's reading (derived, \[D\] in physics-data terms), not a
+//! - **C33 for g > 10 is railslip's reading (derived, \[D\] in docs/parameters.md §0 terms), not a
 //!   copied formula.** The only public sources found (the Zhai-type Python file, and a
 //!   MATLAB code with the same line) write C33 = (π/4)(1 − (νΛ − 2)/E). Against Table E.3
 //!   at b/a = 0.1 that is 36 %, 54 % and 87 % too high at ν = 0, 0.25, 0.5, while the other
@@ -76,7 +76,7 @@
 //! rail at the contact, divided by the rolling speed V (spin: the relative angular velocity
 //! about z over V). Forces and moment act **on the wheel**, from the rail, in the same frame,
 //! so Fx and the C22 part of Fy oppose the wheel's slip. The sign of the C23 spin–lateral
-//! coupling is Kalker's, as in physics-data.md §3.2; the creepage module must orient z the
+//! coupling is Kalker's, as in docs/models.md §3.2; the creepage module must orient z the
 //! same way.
 
 use core::f64::consts::{LN_2, PI};
@@ -109,7 +109,7 @@ pub struct KalkerCoefficients {
     /// C23, lateral force per spin and spin moment per lateral creepage, dimensionless
     /// (Table E.3).
     pub c23: f64,
-    /// C33, spin moment per spin, dimensionless (Table E.3 via physics-data.md §3.2).
+    /// C33, spin moment per spin, dimensionless (Table E.3 via docs/models.md §3.2).
     pub c33: f64,
 }
 
@@ -217,7 +217,7 @@ impl CreepForces {
     }
 }
 
-/// Kalker's linear creep forces (module doc, physics-data.md §3.2).
+/// Kalker's linear creep forces (module doc, docs/models.md §3.2).
 ///
 /// `shear_modulus_pa` is the combined shear modulus G in Pa; `a_m` and `b_m` are the
 /// semi-axes in the rolling direction and laterally, in m. `c` must be the coefficients for
@@ -293,7 +293,7 @@ fn table(branch: &[[KalkerCoefficients; ROWS]; 3], ratio: f64, nu: f64) -> Kalke
 /// Kalker's asymptotes for a ≪ b (g = a/b → 0).
 ///
 /// SOURCE: eve70a/CONTACT `usetab_table.f90` `linrol` (C11, C22, C23); C33 from the
-/// Zhai-type Python code cited in physics-data.md §3.2.
+/// Zhai-type Python code cited in docs/models.md §3.2.
 fn slender_across(g: f64, nu: f64) -> KalkerCoefficients {
     // ln(16/g) as 4 ln 2 − ln g: no overflow of 16/g for tiny g.
     let ln_16_over_g = 4.0 * LN_2 - log(g);
@@ -333,7 +333,7 @@ mod tests {
 
     /// Table E.3 transcribed again, independently of `kalker_table.rs`, in CONTACT's
     /// row-major layout: per row, (C11, C22, C23) each at ν = 0, 0.25, 0.5, then C33 at the
-    /// same three ν (physics-data.md §3.2). C23 at a/b = 0.8, ν = 0.25 is the corrected 1.25.
+    /// same three ν (docs/models.md §3.2). C23 at a/b = 0.8, ν = 0.25 is the corrected 1.25.
     #[rustfmt::skip]
     const A_LE_B_ROWS: [[f64; 12]; 10] = [
         [2.51, 3.31, 4.85, 2.51, 2.52, 2.53, 0.334, 0.473, 0.731, 6.42, 8.28, 11.7],
@@ -399,7 +399,7 @@ mod tests {
         }
     }
 
-    /// physics-data.md §3.2, table at ν = 0.3 \[V\] (a/b rows, then b/a rows; C11, C22, C23,
+    /// docs/models.md §3.2, table at ν = 0.3 \[V\] (a/b rows, then b/a rows; C11, C22, C23,
     /// C33), checked to its printed digits: |computed − printed| ≤ half a unit in the last
     /// printed digit.
     #[test]

@@ -10,18 +10,18 @@
 //!
 //! - C11, C22, C23 at ν = 0, 0.25, 0.5, both branches: eve70a/CONTACT `src/usetab_table.f90`,
 //!   subroutine `linrol`, array `cij` (checked identical at commits `a6799cea` and `424e4e60`;
-//!   the ν = 0.25 columns also match physics-data.md §3.2, and all three ν match the C++ port
+//!   the ν = 0.25 columns also match docs/models.md §3.2, and all three ν match the C++ port
 //!   wenquantongxin/OpenRailVehicleDynamics `kalker_coefficient_table.cc`).
-//! - C33 at ν = 0.25: physics-data.md §3.2, table at ν = 0.25 (checked there through its
+//! - C33 at ν = 0.25: docs/models.md §3.2, table at ν = 0.25 (checked there through its
 //!   ν = 0.3 table, which it reproduces in all 20 rows).
-//! - C33 at ν = 0 and ν = 0.5: physics-data.md §3.2, the lists under that table (marked
+//! - C33 at ν = 0 and ν = 0.5: docs/models.md §3.2, the lists under that table (marked
 //!   \[L\]: literature values not checked at their source).
 //!
 //! # Corrections and checks
 //!
 //! - **C23, a/b = 0.8, ν = 0.25 is 1.25, not 1.15.** `linrol` has 1.15. That breaks the
 //!   column's otherwise even steps of ≈ 0.11 (1.03, 1.14, *1.15*, 1.36, 1.47), and the
-//!   ν = 0.3 table of physics-data.md (1.280 = 0.8·C(0.25) + 0.2·C(0.5) with C(0.5) = 1.40)
+//!   ν = 0.3 table of docs/models.md §3.2 (1.280 = 0.8·C(0.25) + 0.2·C(0.5) with C(0.5) = 1.40)
 //!   implies 1.25. The C++ port above also has 1.25.
 //! - The ν = 0 and ν = 0.5 columns were checked for monotonicity in the ratio (a test does
 //!   it again). All are monotone except C11 at ν = 0.5 for a/b ≤ 0.3 (4.85, 4.81, 4.80, then

@@ -17,11 +17,11 @@
 //! ```
 //!
 //! Source: Johnson & Vermeulen (1964) for the cubic; Shen, Hedrick & Elkins (1983) for
-//! applying it to Kalker forces that include spin; physics-data.md §3.3 (\[V\], checked).
+//! applying it to Kalker forces that include spin; docs/models.md §3.3 (\[V\], checked).
 //!
 //! - **Direction.** Fx and Fy are scaled by the same ε, so the force keeps the direction of
 //!   the linear force vector.
-//! - **Moment.** Mz is scaled by the same ε, as most codes do (physics-data.md §3.3). Mz is
+//! - **Moment.** Mz is scaled by the same ε, as most codes do (docs/models.md §3.3). Mz is
 //!   therefore not bounded on its own: with F = 0 but non-zero spin moment, ε = 1 and Mz is
 //!   the linear one.
 //! - **ε without 0/0.** ε is evaluated from u as the polynomial above, never as F′/F, so
@@ -343,8 +343,8 @@ mod tests {
         assert_eq!(saturate_checked(lin, MU, N).unwrap(), saturate(lin, MU, N));
     }
 
-    /// Loose plausibility check against a full nonlinear CONTACT result (physics-data.md
-    /// §3.3, from the C++ port's test cases): a = 7.257 mm, b = 5.155 mm, N = 90 kN,
+    /// Loose plausibility check against a full nonlinear CONTACT result (docs/models.md
+    /// §3.2, from the C++ port's test cases): a = 7.257 mm, b = 5.155 mm, N = 90 kN,
     /// G = 82 GPa, ν = 0.28, μ = 0.3, ξx = 0.002, ξy = 0.003, φ = 0.1 rad/m →
     /// Fx = −14 350 N, Fy = −22 320 N.
     ///

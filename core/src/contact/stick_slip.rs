@@ -22,7 +22,7 @@
 //!
 //! - **Onset (the paper).** A sticking contact starts to slide when the creep force
 //!   computed as for sticking reaches μs N (u ≥ 3 at μs): the paper's saturation point.
-//! - **Re-adhesion (physics-data.md §3.3, option (a)).** The paper states only the onset.
+//! - **Re-adhesion (docs/models.md §3.3, option (a)).** The paper states only the onset.
 //!   A sliding contact adheres again when the same linear creep force would no longer
 //!   saturate at the friction that now acts, μk: |F_lin| < 3·μk·N, i.e. the creepage has
 //!   fallen below the full-slip creepage of the kinetic coefficient, so an adhesion zone
@@ -49,11 +49,11 @@
 //!
 //! μ(w) = μk + (μs − μk)·exp(−B w), with w the slip-velocity magnitude in m/s and the decay
 //! B in s/m. This is Polach's form μ = μs((1 − A)e^{−Bw} + A) with A = μk/μs (Polach 2005;
-//! physics-data.md §3.3, option (b)). The force is JV saturation at μ(w). It has no
+//! docs/models.md §3.3, option (b)). The force is JV saturation at μ(w). It has no
 //! discrete state, so it gives smooth forces for step-size convergence studies; stick or
 //! slip is only reported, as JV u ≥ 3 at μ(w), and transitions are reported when that
 //! changes between updates. B defaults to [`DEFAULT_DECAY_S_PER_M`] = 0.4 s/m, the middle
-//! of the 0.2–0.6 s/m range of physics-data.md §3.3 (Polach's wet and dry values are 0.2
+//! of the 0.2–0.6 s/m range of docs/models.md §3.3 (Polach's wet and dry values are 0.2
 //! and 0.6 s/m). μ(0) = μs, μ(w → ∞) = μk, and μ decreases monotonically in w.
 //!
 //! # Loss of contact
@@ -74,7 +74,7 @@ use super::saturation::{saturate, saturates};
 use crate::{ParamError, ValidRange};
 
 /// Default decay B of the falling-friction law, in s/m: the middle of the 0.2–0.6 s/m range
-/// of physics-data.md §3.3 (Polach 2005).
+/// of docs/models.md §3.3 (Polach 2005).
 pub const DEFAULT_DECAY_S_PER_M: f64 = 0.4;
 
 /// The tangential friction law of a wheel–rail contact.
@@ -222,7 +222,7 @@ impl FrictionLaw {
 }
 
 /// μ(w) = μk + (μs − μk)·exp(−B·|w|), dimensionless: the falling-friction law in Polach's
-/// form with A = μk/μs (physics-data.md §3.3). `decay_s_per_m` is B in s/m and
+/// form with A = μk/μs (docs/models.md §3.3). `decay_s_per_m` is B in s/m and
 /// `slip_velocity_mps` is w in m/s (its sign is ignored).
 ///
 /// # Example

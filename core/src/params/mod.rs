@@ -3,7 +3,7 @@
 //!
 //! These are the values a scenario file fills in and `Simulation::new` checks once; the laws
 //! and the assembly take them by reference and rely on that check. Every default carries its
-//! provenance: a `physics-data.md` section, or "calibrated: why" where no public number
+//! provenance: a `docs/parameters.md` or `docs/models.md` section, or "calibrated: why" where no public number
 //! exists.
 //!
 //! - [`WagonParams`]: the 26.5 t-axle-load narrow-gauge coal wagon with three-piece bogies:

@@ -4,7 +4,7 @@
 //! # Sources
 //!
 //! No public table of the Queensland coal wagon (nor the paper's Appendix Table 1) exists
-//! (physics-data §9). The defaults therefore combine physics-data §1.1 (the public
+//! (docs/parameters.md §9). The defaults therefore combine docs/parameters.md §1.1 (the public
 //! Barber-truck model), §1.2 (derived narrow-gauge values) and railslip's own calibration,
 //! each field saying which. Element parameters are the elements' own defaults
 //! ([`crate::wagon::elements`]), whose preloads are balanced for
@@ -21,7 +21,7 @@
 //! # Loaded total mass
 //!
 //! 98 000 (car body and payload) + 2 × 650 (bolsters) + 4 × 450 (side frames) + 4 × 1 200
-//! (wheelsets) = 105 900 kg, 0.09 % below the 106 t (26.5 t × 4 axles) of physics-data §1.2;
+//! (wheelsets) = 105 900 kg, 0.09 % below the 106 t (26.5 t × 4 axles) of docs/parameters.md §1.2;
 //! the difference is §1.2's rounding of the car body mass.
 
 use crate::wagon::elements::static_load::{SIDE_BEARERS_PER_BOLSTER, StaticBasis, WEDGES_PER_SIDE};
@@ -30,14 +30,14 @@ use crate::{ParamError, ValidRange};
 use core::f64::consts::PI;
 
 /// Torsional frequency of the wheelset the default axle stiffness is set for (Hz). SOURCE:
-/// the paper (wheelset torsional mode 75.6 Hz), physics-data §1.2 and §8.
+/// the paper (wheelset torsional mode 75.6 Hz), docs/parameters.md §1.2 and §8.
 pub const WHEELSET_TORSION_HZ: f64 = 75.6;
 
 /// Young's modulus of axle steel (Pa) for the default bending stiffness. SOURCE:
-/// physics-data §2.1 (rail steel 2.06–2.1e11 Pa; the low end, as the Hertz contact uses).
+/// docs/parameters.md §2.1 (rail steel 2.06–2.1e11 Pa; the low end, as the Hertz contact uses).
 const AXLE_YOUNG_PA: f64 = 2.06e11;
 
-/// Axle diameter (m) for the default bending stiffness. SOURCE: physics-data §1.2 (the
+/// Axle diameter (m) for the default bending stiffness. SOURCE: docs/parameters.md §1.2 (the
 /// torsion cross-check: d ≈ 0.165 m).
 const AXLE_DIAMETER_M: f64 = 0.165;
 
@@ -71,34 +71,34 @@ pub struct BodyParams {
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct WheelsetParams {
     /// Mass of the whole wheelset (kg), > 0, on its three translations. Default 1 200 kg
-    /// (physics-data §1.2, 1 100–1 400 kg narrow-gauge heavy-haul axle).
+    /// (docs/parameters.md §1.2, 1 100–1 400 kg narrow-gauge heavy-haul axle).
     pub mass_kg: f64,
     /// Roll inertia of the whole wheelset about its centre (kg m²), > 0. Each wheel's roll
     /// DOF carries half, so the rigid (mean) roll has the whole. Default 420 kg m²
-    /// (physics-data §1.2, 400–450).
+    /// (docs/parameters.md §1.2, 400–450).
     pub roll_inertia_kg_m2: f64,
     /// Yaw inertia of the whole wheelset (kg m²), > 0; each wheel's yaw carries half.
-    /// Default 420 kg m² (physics-data §1.2, roll = yaw ≈ 400–450).
+    /// Default 420 kg m² (docs/parameters.md §1.2, roll = yaw ≈ 400–450).
     pub yaw_inertia_kg_m2: f64,
     /// Spin inertia of one wheel with its half of the axle `J_w` (kg m²), > 0. Default
-    /// 45 kg m² (physics-data §1.2, ≈ 45 kg m² per wheel).
+    /// 45 kg m² (docs/parameters.md §1.2, ≈ 45 kg m² per wheel).
     pub wheel_spin_inertia_kg_m2: f64,
     /// Nominal rolling radius `r0` (m), > 0: also the axle's height above the rails.
-    /// Default 0.425 m (physics-data §1.2, QR 18 bogie wheel Ø 2 ft 9½ in \[V\]).
+    /// Default 0.425 m (docs/parameters.md §1.2, QR 18 bogie wheel Ø 2 ft 9½ in \[V\]).
     pub wheel_radius_m: f64,
     /// Half the lateral distance between the two nominal contact points `b0` (m), > 0.
-    /// Default 0.5675 m (physics-data §1.2, 2b0 ≈ 1.135 m = 1 065 mm gauge + 70 mm head).
+    /// Default 0.5675 m (docs/parameters.md §1.2, 2b0 ≈ 1.135 m = 1 065 mm gauge + 70 mm head).
     pub contact_half_spacing_m: f64,
     /// Axle torsional stiffness `k_t` on the wheels' spin difference (N m/rad), > 0.
     /// Default (2π·75.6 Hz)²·J_w/2 = 5.077e6 N m/rad, which puts the torsional mode of the
-    /// free wheelset at 75.6 Hz (physics-data §1.2, §8; the paper).
+    /// free wheelset at 75.6 Hz (docs/parameters.md §1.2, §8; the paper).
     pub axle_torsion_n_m_per_rad: f64,
     /// Axle torsional damping on the spin-difference rate (N m s/rad), ≥ 0. Default
     /// ζ·√(2 k_t J_w) = 213.8 N m s/rad for ζ = 1 % (calibrated: steel axle structural
     /// damping 0.5–2 % \[L\]).
     pub axle_torsion_n_m_s_per_rad: f64,
     /// Axle bending stiffness on the wheels' roll difference (N m/rad), > 0. Default
-    /// 2·E·I/b0 = 2.642e7 N m/rad (calibrated: an axle of Ø 0.165 m (physics-data §1.2),
+    /// 2·E·I/b0 = 2.642e7 N m/rad (calibrated: an axle of Ø 0.165 m (docs/parameters.md §1.2),
     /// E = 2.06e11 Pa (§2.1)). A wheel's roll DOF turns it about the wheelset centre, so
     /// a roll difference both tilts the wheel and moves its contact by b0·φ relative to the
     /// axle centre: each half axle is a cantilever of length b0 whose tip has deflection
@@ -124,17 +124,17 @@ pub struct WheelsetParams {
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct GeometryParams {
     /// Half the distance between the bogie centres `a` (m), > 0. Default 5.0 m
-    /// (physics-data §1.2, bogie centre distance 10.0 m \[L\], range 9–11.5 m).
+    /// (docs/parameters.md §1.2, bogie centre distance 10.0 m \[L\], range 9–11.5 m).
     pub bogie_half_distance_m: f64,
-    /// Half the bogie wheelbase `l` (m), > 0. Default 0.838 m (physics-data §1.2, QR 18
+    /// Half the bogie wheelbase `l` (m), > 0. Default 0.838 m (docs/parameters.md §1.2, QR 18
     /// bogie wheelbase 1.676 m = 5 ft 6 in \[V\]).
     pub half_wheelbase_m: f64,
     /// Half the lateral distance between the journal centres (bearing adapters), which is
-    /// also the side frames' lateral position (m), > 0. Default 0.825 m (physics-data §1.2,
+    /// also the side frames' lateral position (m), > 0. Default 0.825 m (docs/parameters.md §1.2,
     /// journal-centre spacing ≈ 1.65 m for 1 067 mm gauge).
     pub journal_half_spacing_m: f64,
     /// Half the lateral distance between the two spring nests of a bogie (m), > 0. Default
-    /// 0.825 m (physics-data §1.2, side-frame (spring nest) lateral spacing ≈ 1.65 m).
+    /// 0.825 m (docs/parameters.md §1.2, side-frame (spring nest) lateral spacing ≈ 1.65 m).
     pub nest_half_spacing_m: f64,
     /// Height of the spring nests' reference point, the middle of the coils (m), > 0.
     /// Default 0.40 m (calibrated: spring seat ≈ 0.28 m and bolster underside ≈ 0.52 m,
@@ -143,10 +143,10 @@ pub struct GeometryParams {
     pub nest_height_m: f64,
     /// Longitudinal distance of each friction wedge's column contact from the bogie centre
     /// (m), > 0: the front wedge at +x, the rear at −x. Default 0.20 m (calibrated: half a
-    /// ≈ 0.28 m bolster end plus the 0.12 m wedge depth of physics-data §1.1, halved).
+    /// ≈ 0.28 m bolster end plus the 0.12 m wedge depth of docs/parameters.md §1.1, halved).
     pub wedge_half_spacing_m: f64,
     /// Height of the wedges' column contact (m), > 0. Default 0.45 m (calibrated: the middle
-    /// of a 0.20 m wedge (physics-data §1.1) standing on the spring seat's top, beside the
+    /// of a 0.20 m wedge (docs/parameters.md §1.1) standing on the spring seat's top, beside the
     /// nest's upper half).
     pub wedge_height_m: f64,
     /// Height of the centre-bowl plane, where the car body's centre plate bears on the
@@ -184,18 +184,18 @@ pub struct WagonParams {
     /// elements' [`StaticBasis`] value and [`crate::alignment::GRAVITY_MPS2`], so the
     /// preloads balance exactly.
     pub gravity_mps2: f64,
-    /// The car body with its payload. Loaded: 98 000 kg (physics-data §1.2 \[D\]); roll,
+    /// The car body with its payload. Loaded: 98 000 kg (docs/parameters.md §1.2 \[D\]); roll,
     /// pitch, yaw 1.4e5, 1.9e6, 1.8e6 kg m² (§1.2, uniform 15 × 2.8 × 3.2 m box \[D\]); CoG
     /// 1.9 m (§1.2, 1.8–2.0 m loaded \[L\]: the middle). Tare: 13 000 kg ([`StaticBasis::TARE`],
     /// calibrated there); inertias the loaded ones × 13/98 (calibrated: the same radii of
     /// gyration, the empty shell being the loaded box's outline); CoG 1.4 m (calibrated:
     /// underframe ≈ 1.0 m and walls to 3.2 m, mostly low steel).
     pub car_body: BodyParams,
-    /// One bolster (both alike). 650 kg (physics-data §1.2 \[D\]); roll 270, pitch 13,
+    /// One bolster (both alike). 650 kg (docs/parameters.md §1.2 \[D\]); roll 270, pitch 13,
     /// yaw 270 kg m² (§1.2 \[D\], the Barber values scaled); CoG 0.55 m (calibrated: between
     /// the nest tops ≈ 0.52 m and the bowl plane 0.62 m).
     pub bolster: BodyParams,
-    /// One side frame (all four alike). 450 kg (physics-data §1.2); roll 65, pitch 240,
+    /// One side frame (all four alike). 450 kg (docs/parameters.md §1.2); roll 65, pitch 240,
     /// yaw 230 kg m² (§1.2 \[D\]); CoG 0.45 m (calibrated: just above the journals at r0,
     /// the spring seat below balancing the top chord above).
     pub sideframe: BodyParams,
@@ -204,21 +204,21 @@ pub struct WagonParams {
     /// Where the bodies and elements sit.
     pub geometry: GeometryParams,
     /// One bearing adapter (eight alike). Default: [`primary::Params::default`]
-    /// (physics-data §1.1 Barber wheelbox).
+    /// (docs/parameters.md §1.1 Barber wheelbox).
     pub primary: primary::Params,
     /// One spring nest (four alike). Default: [`spring_nest::Params::loaded`] /
-    /// [`tare`](spring_nest::Params::tare) (physics-data §1.2).
+    /// [`tare`](spring_nest::Params::tare) (docs/parameters.md §1.2).
     pub spring_nest: spring_nest::Params,
     /// One friction wedge (eight alike, two per nest). Default: [`wedge::Params::loaded`] /
-    /// [`tare`](wedge::Params::tare) (physics-data §1.1, §1.2) with μ =
+    /// [`tare`](wedge::Params::tare) (docs/parameters.md §1.1, §1.2) with μ =
     /// [`CALIBRATED_WEDGE_MU`].
     pub wedge: wedge::Params,
     /// One centre bowl (two alike). Default: [`centre_bowl::Params::loaded`] /
-    /// [`tare`](centre_bowl::Params::tare) (physics-data §1.2) with μ =
+    /// [`tare`](centre_bowl::Params::tare) (docs/parameters.md §1.2) with μ =
     /// [`CALIBRATED_CENTRE_BOWL_MU`].
     pub centre_bowl: centre_bowl::Params,
     /// One bolster's pair of side bearers (two pairs alike). Default:
-    /// [`side_bearing::Params::default`] (physics-data §1.2), loaded and tare.
+    /// [`side_bearing::Params::default`] (docs/parameters.md §1.2), loaded and tare.
     pub side_bearing: side_bearing::Params,
 }
 
@@ -279,7 +279,7 @@ impl GeometryParams {
 }
 
 /// Centre-bowl friction coefficient of the default wagon (calibrated: the low end of the
-/// documented dry range 0.2–0.4, physics-data §1.2). With 0.3 or 0.4 the bogies' rotation
+/// documented dry range 0.2–0.4, docs/parameters.md §1.2). With 0.3 or 0.4 the bogies' rotation
 /// resistance makes the trailing wheelset of each bogie slip on the 240 m curve and the
 /// leading one slip on the 420 m curve, which the paper's §3 and §4.1 rule out; 0.2 gives
 /// both findings (the sweep over 0.2/0.4 × wedge 0.3/0.4 × side-bearer 20/30 kN is in
@@ -287,7 +287,7 @@ impl GeometryParams {
 pub const CALIBRATED_CENTRE_BOWL_MU: f64 = 0.2;
 
 /// Friction-wedge coefficient of the default wagon (calibrated: the top of the documented
-/// 0.3–0.4 range, physics-data §1.2): the better-damped bogie warp halves the leading
+/// 0.3–0.4 range, docs/parameters.md §1.2): the better-damped bogie warp halves the leading
 /// wheelset's slip events on the 420 m curve against 0.3.
 pub const CALIBRATED_WEDGE_MU: f64 = 0.4;
 
@@ -612,7 +612,7 @@ mod tests {
     #[test]
     fn axle_defaults_match_their_formulas() {
         let w = WheelsetParams::default_narrow_gauge();
-        // k_t = (2π·75.6)²·45/2 = 5.0768e6 N m/rad (physics-data §8: ≈ 5.1e6).
+        // k_t = (2π·75.6)²·45/2 = 5.0768e6 N m/rad (docs/parameters.md §8: ≈ 5.1e6).
         assert!(rel(w.axle_torsion_n_m_per_rad, 5.0768e6) < 1e-4);
         let f =
             libm::sqrt(2.0 * w.axle_torsion_n_m_per_rad / w.wheel_spin_inertia_kg_m2) / (2.0 * PI);

@@ -30,7 +30,7 @@
 //!
 //! The paper's "modified Newmark-β" is read as average-acceleration Newmark (β = ¼, γ = ½)
 //! with every nonlinear force evaluated at the predicted state and moved to the
-//! right-hand side (physics-data.md §6; an assumption, since the original could not be
+//! right-hand side (docs/models.md §6; an assumption, since the original could not be
 //! read). The wagon's mass matrix is diagonal, so its solve is a division; the rails'
 //! beam stiffness stays implicit per mode (`crate::track`). The explicit terms make the
 //! scheme conditionally stable: `new()` checks every explicit term against the step

@@ -10,7 +10,7 @@ use crate::contact::stick_slip::FrictionLaw;
 use crate::params::WagonParams;
 use crate::track::TrackParams;
 
-/// The production time step, s: 1e-4 (physics-data.md §6, "about 1e-4 s implicit"). The
+/// The production time step, s: 1e-4 (docs/models.md §6, "about 1e-4 s implicit"). The
 /// stiffest explicitly treated element (the Hertz contact against the rail's modal mass)
 /// then sits at h·ω ≈ 0.7 at twice the static wheel load (the check in `Simulation::new`
 /// refuses 1.0 and above, i.e. h above about 1.4e-4 s for the paper wagon); the step-size test shows that

@@ -16,7 +16,7 @@ use crate::wagon::body_loads::{body_loads, gyroscopic_loads};
 use crate::wagon::dof::{self, Translation, WAGON_DOF, WheelId, WheelsetId};
 use crate::wagon::frames::{WagonFrames, wagon_frames};
 
-/// Newmark average acceleration (physics-data.md §6).
+/// Newmark average acceleration (docs/models.md §6).
 const BETA: f64 = 0.25;
 /// See [`BETA`].
 const GAMMA: f64 = 0.5;

@@ -29,7 +29,7 @@
 //! (Hertz). Evaluating each wheel at its own rail's relative shift, with the rigid pose of
 //! that shift, is exact when both rails move alike and first-order otherwise.
 //!
-//! ## Creepages (Garg & Dukkipati 1984; physics-data.md §7), with rail velocities
+//! ## Creepages (Garg & Dukkipati 1984; docs/models.md §7), with rail velocities
 //!
 //! - ξx = [V + ẋ_w − σ·b_p·(ψ̇ᵢ + V·κ) − Ωᵢ·r_p] / V, Ωᵢ = V/r₀ + β̇ᵢ;
 //! - ξy = [(ẏ_w + r_p·φ̇ᵢ − u̇_head − V·ψᵢ)·cos γ + σ·sin γ·(ż_w + σ·b_p·φ̇ᵢ − ẇ_c)] / V,

@@ -19,7 +19,7 @@ pub enum TrackError {
     },
     /// n_m < L_w / spacing: the shortest modal half-wavelength L_w/n_m is longer than one
     /// sleeper bay, so the window cannot resolve a bay nor the pinned-pinned mode
-    /// (physics-data.md §4).
+    /// (docs/models.md §4).
     TooFewModes {
         /// Modes per field, `MODES`.
         modes: usize,

@@ -3,7 +3,7 @@
 //!
 //! # Scheme
 //!
-//! Average acceleration, β = ¼, γ = ½ (physics-data.md §6). With M the modal mass
+//! Average acceleration, β = ¼, γ = ½ (docs/models.md §6). With M the modal mass
 //! (diagonal), K_b the beam stiffness (2 × 2 blocks per mode), C_b = α·K_b the rail's own
 //! damping, K_s, C_s the support stiffness and damping (Φᵀ·k·Φ, dense but never formed) and
 //! F the contact forces:
@@ -15,7 +15,7 @@
 //! 4. correct   uₙ₊₁ = ũ + h²/4 aₙ₊₁,   vₙ₊₁ = ṽ + h/2 aₙ₊₁
 //! ```
 //!
-//! This is the "modified Newmark-β" as railslip reads it (physics-data.md §6 could not read
+//! This is the "modified Newmark-β" as railslip reads it (docs/models.md §6 could not read
 //! Sun & Dhanasekar's formulation; **this is an assumption**): the beam, whose matrices are
 //! block-diagonal, is treated implicitly; everything that couples modes — the supports and
 //! the wheel–rail forces — is moved to the right-hand side and evaluated at the predicted

@@ -5,7 +5,7 @@ use super::rail::RailSection;
 use super::support::SupportLayer;
 use crate::{ParamError, ValidRange};
 
-/// Sleeper spacings accepted, m: 0.3 … 1.0 (the default 0.685 m is physics-data.md §2).
+/// Sleeper spacings accepted, m: 0.3 … 1.0 (the default 0.685 m is docs/parameters.md §2).
 pub const SLEEPER_SPACING_RANGE_M: ValidRange = ValidRange::closed(0.3, 1.0);
 
 /// Time steps accepted, s: (0, 1e-2]. The explicit support terms set a tighter,
@@ -28,9 +28,9 @@ pub struct TrackParams {
     pub rail: RailSection,
     /// One support layer per rail seat. Default: module doc of [`super::support`].
     pub support: SupportLayer,
-    /// Sleeper spacing s, m, in 0.3 … 1.0. Default 0.685 (physics-data.md §2).
+    /// Sleeper spacing s, m, in 0.3 … 1.0. Default 0.685 (docs/parameters.md §2).
     pub sleeper_spacing_m: f64,
-    /// Integration time step h, s, in (0, 0.01]. Default 1e-4 (physics-data.md §6: about
+    /// Integration time step h, s, in (0, 0.01]. Default 1e-4 (docs/models.md §6: about
     /// 1e-4 s for the implicit scheme).
     pub time_step_s: f64,
     /// Window position and jump rule.

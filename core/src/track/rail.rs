@@ -16,17 +16,17 @@
 //!
 //! - The mass centroid is taken at the shear centre for the inertia (for AS 60 they are ≈ 34
 //!   mm apart, \[D\]). Bending–torsion inertia coupling is therefore neglected; the pinned-pinned
-//!   checks of physics-data.md §4 make the same assumption.
+//!   checks of docs/models.md §4 make the same assumption.
 //! - Warping torsion (E·Γ·θx'''') is neglected: St Venant torsion only.
 //! - The torsional inertia per metre is ρ·I_p, with I_p the polar moment about the shear
-//!   centre, approximated by I_vertical + I_lateral (physics-data.md §2.1, Hindawi ACE 2021
+//!   centre, approximated by I_vertical + I_lateral (docs/parameters.md §2.1, Hindawi ACE 2021
 //!   table: "polar = Iy + Iz").
 //!
-//! # Defaults: AS 60 kg rail (physics-data.md §2.1)
+//! # Defaults: AS 60 kg rail (docs/parameters.md §2.1)
 //!
 //! | field | default | source |
 //! |---|---|---|
-//! | `young_pa` | 2.07e11 Pa | §4 (the pinned-pinned table's value; §2.1 gives 2.06–2.1e11) |
+//! | `young_pa` | 2.07e11 Pa | docs/models.md §4 (the pinned-pinned table's value; docs/parameters.md §2.1 gives 2.06–2.1e11) |
 //! | `poisson` | 0.3 | §2.1 |
 //! | `density_kg_m3` | 7850 kg/m³ | §2.1 |
 //! | `area_m2` | 7.725e-3 m² (7725 mm²) | §2.1 \[V\] |
@@ -34,8 +34,8 @@
 //! | `i_lateral_m4` | 4.90e-6 m⁴ | §2.1 \[V\] |
 //! | `torsion_constant_m4` | 2.3e-6 m⁴ | §2.1 \[D\], middle of 2.1–2.5e-6 |
 //! | `polar_moment_m4` | 34.2e-6 m⁴ | \[D\] I_vertical + I_lateral |
-//! | `shear_coefficient_vertical` | 0.4 | §4 table (§2.1: 0.34–0.40) |
-//! | `shear_coefficient_lateral` | 0.5 | §4 table (§2.1: ≈ 0.5) |
+//! | `shear_coefficient_vertical` | 0.4 | docs/models.md §4 table (docs/parameters.md §2.1: 0.34–0.40) |
+//! | `shear_coefficient_lateral` | 0.5 | docs/models.md §4 table (docs/parameters.md §2.1: ≈ 0.5) |
 //! | `head_offset_m` | 0.124 m | \[D\] rail height 170 mm \[V\] minus shear-centre height 46 mm |
 //! | `foot_offset_m` | 0.046 m | \[D\] shear-centre height above the foot base |
 //! | `stiffness_damping_s` | 3.77e-6 s | \[L\] loss factor η = αω = 0.02 at the 844 Hz vertical pinned-pinned frequency |
@@ -68,14 +68,14 @@ use crate::{ParamError, ValidRange};
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct RailSection {
-    /// Young's modulus E, Pa. Default 2.07e11 (physics-data.md §4).
+    /// Young's modulus E, Pa. Default 2.07e11 (docs/models.md §4).
     pub young_pa: f64,
     /// Poisson's ratio ν, dimensionless; the shear modulus is G = E/(2(1 + ν)). Default 0.3
-    /// (physics-data.md §2.1).
+    /// (docs/parameters.md §2.1).
     pub poisson: f64,
-    /// Density ρ, kg/m³. Default 7850 (physics-data.md §2.1).
+    /// Density ρ, kg/m³. Default 7850 (docs/parameters.md §2.1).
     pub density_kg_m3: f64,
-    /// Cross-section area A, m². Default 7.725e-3 (AS 60, physics-data.md §2.1 \[V\]).
+    /// Cross-section area A, m². Default 7.725e-3 (AS 60, docs/parameters.md §2.1 \[V\]).
     pub area_m2: f64,
     /// Second moment of area for vertical bending (about the horizontal axis), m⁴.
     /// Default 29.3e-6 (AS 60 \[V\]).
@@ -83,17 +83,17 @@ pub struct RailSection {
     /// Second moment of area for lateral bending (about the vertical axis), m⁴.
     /// Default 4.90e-6 (AS 60 \[V\]).
     pub i_lateral_m4: f64,
-    /// St Venant torsion constant J, m⁴. Default 2.3e-6 (\[D\], physics-data.md §2.1 gives
+    /// St Venant torsion constant J, m⁴. Default 2.3e-6 (\[D\], docs/parameters.md §2.1 gives
     /// 2.1–2.5e-6 for AS 60 and 2.092e-6 \[V\] for UIC 60).
     pub torsion_constant_m4: f64,
     /// Polar moment of area about the shear centre I_p, m⁴, for the torsional inertia ρ·I_p.
-    /// Default 34.2e-6 = I_vertical + I_lateral (\[D\], physics-data.md §2.1).
+    /// Default 34.2e-6 = I_vertical + I_lateral (\[D\], docs/parameters.md §2.1).
     pub polar_moment_m4: f64,
     /// Timoshenko shear coefficient κ for vertical bending, dimensionless. Default 0.4
-    /// (physics-data.md §4).
+    /// (docs/models.md §4).
     pub shear_coefficient_vertical: f64,
     /// Timoshenko shear coefficient κ for lateral bending, dimensionless. Default 0.5
-    /// (physics-data.md §4).
+    /// (docs/models.md §4).
     pub shear_coefficient_lateral: f64,
     /// Height of the rail-head contact point above the shear centre, m (≥ 0). A lateral
     /// force F on the head twists the rail by the moment F·e_head. Default 0.124 (\[D\], module
@@ -108,7 +108,7 @@ pub struct RailSection {
 }
 
 impl RailSection {
-    /// The AS 60 kg rail of physics-data.md §2.1, with the material of §4.
+    /// The AS 60 kg rail of docs/parameters.md §2.1, with the material of docs/models.md §4.
     pub const AS60: Self = Self {
         young_pa: 2.07e11,
         poisson: 0.3,

@@ -31,10 +31,10 @@
 //!
 //! Massless rigid sleeper (no sleeper mode, so the full-track resonance is the rail mass on
 //! the equivalent support, f = √(k_eq/(s·ρA))/2π ≈ 190 Hz for the defaults, rather than the
-//! 50–150 Hz of a measured ballasted track with sleeper mass; physics-data.md §4). No
+//! 50–150 Hz of a measured ballasted track with sleeper mass; docs/models.md §4). No
 //! coupling between the two rails through the sleeper. Linear elements, no lift-off.
 //!
-//! # Defaults (per rail seat; physics-data.md §2.2 unless stated)
+//! # Defaults (per rail seat; docs/parameters.md §2.2 unless stated)
 //!
 //! | element | k | c | source |
 //! |---|---|---|---|
@@ -53,7 +53,7 @@
 
 use crate::ParamError;
 
-/// AS 60 foot width, m (physics-data.md §2.1 \[V\]); sets the default pad roll stiffness.
+/// AS 60 foot width, m (docs/parameters.md §2.1 \[V\]); sets the default pad roll stiffness.
 pub const AS60_FOOT_WIDTH_M: f64 = 0.146;
 
 /// The support elements under one rail seat. Plain `Copy` data, validated once by
@@ -62,9 +62,9 @@ pub const AS60_FOOT_WIDTH_M: f64 = 0.146;
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct SupportLayer {
-    /// Rail pad vertical stiffness, N/m. Default 1.5e8 (physics-data.md §2.2).
+    /// Rail pad vertical stiffness, N/m. Default 1.5e8 (docs/parameters.md §2.2).
     pub pad_vertical_stiffness_n_per_m: f64,
-    /// Rail pad vertical damping, N s/m. Default 7.5e4 (Zhai 2004, physics-data.md §2.2).
+    /// Rail pad vertical damping, N s/m. Default 7.5e4 (Zhai 2004, docs/parameters.md §2.2).
     pub pad_vertical_damping_n_s_per_m: f64,
     /// Ballast vertical stiffness per rail seat, N/m. Default 1.0e8 (§2.2: 5e7–1.4e8).
     pub ballast_vertical_stiffness_n_per_m: f64,

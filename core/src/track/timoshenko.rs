@@ -27,12 +27,12 @@
 //!
 //! The two frequencies of a vertical block solve
 //! ρ²I/(κG)·ω⁴ − [ρA + ρI k²(1 + E/(κG))]·ω² + EI k⁴ = 0, the Timoshenko dispersion relation
-//! of physics-data.md §4. At k = π/s (s the sleeper spacing) its lower root is the
+//! of docs/models.md §4. At k = π/s (s the sleeper spacing) its lower root is the
 //! pinned-pinned frequency, [`pinned_pinned_closed_form_hz`] — the reference the modal
 //! model is tested against (the modal model itself never uses that formula).
 //!
-//! Source: Timoshenko beam theory as in physics-data.md §4; the Fourier-series rail of
-//! physics-data.md §4 ("each Timoshenko field gets its own modal coordinates").
+//! Source: Timoshenko beam theory as in docs/models.md §4; the Fourier-series rail of
+//! docs/models.md §4 ("each Timoshenko field gets its own modal coordinates").
 //!
 //! Units: modal masses in kg (displacement coordinates, m) and kg m² (rotation
 //! coordinates, rad); stiffnesses in N/m, N/rad and N m/rad accordingly.
@@ -128,7 +128,7 @@ impl TorsionMode {
 }
 
 /// Closed-form Timoshenko pinned-pinned frequency, Hz: the lower root of the dispersion
-/// relation of physics-data.md §4 at k = π/`spacing_m`. The **reference** for tests; the
+/// relation of docs/models.md §4 at k = π/`spacing_m`. The **reference** for tests; the
 /// modal model finds its own pinned-pinned mode by eigen-analysis.
 ///
 /// # Example
@@ -137,7 +137,7 @@ impl TorsionMode {
 /// use railslip_core::track::rail::RailSection;
 /// use railslip_core::track::timoshenko::{pinned_pinned_closed_form_hz, Plane};
 /// let f = pinned_pinned_closed_form_hz(&RailSection::AS60, Plane::Vertical, 0.685);
-/// assert!((f - 844.0).abs() < 2.0); // physics-data.md §4 table
+/// assert!((f - 844.0).abs() < 2.0); // docs/models.md §4 table
 /// ```
 pub fn pinned_pinned_closed_form_hz(rail: &RailSection, plane: Plane, spacing_m: f64) -> f64 {
     let (i, kappa) = match plane {
@@ -183,7 +183,7 @@ mod tests {
 
     #[test]
     fn closed_form_reproduces_the_physics_data_table() {
-        // physics-data.md §4: AS60 at 0.685 m: vertical EB/Timoshenko 1059/844 Hz, lateral
+        // docs/models.md §4: AS60 at 0.685 m: vertical EB/Timoshenko 1059/844 Hz, lateral
         // 433/416 Hz; at 0.6 m 1380/1046 and 565/537. The table is rounded to 1 Hz.
         let r = RailSection::AS60;
         let cases = [

@@ -13,7 +13,7 @@
 //! ```
 //!
 //! On a left-hand curve (κ > 0, φ < 0) this is `−m (V²/R cos|φ| − g sin|φ|)` toward the outer
-//! (right) rail and `−m (g cos φ + V²/R sin|φ|)` down: physics-data §7's canted-plane
+//! (right) rail and `−m (g cos φ + V²/R sin|φ|)` down: docs/models.md §7's canted-plane
 //! formulas, signed. Both act at the body's CoG (its DOF reference point), so they load only
 //! translations.
 //!
@@ -41,7 +41,7 @@
 //! - The spin-speed difference of the wheels on a curve (`Ω(1 ± b0 κ)`): a 0.2 % change of
 //!   the gyroscopic moment.
 //!
-//! SOURCE: physics-data §7 (canted-plane resolution, the paper's curve terms); the
+//! SOURCE: docs/models.md §7 (canted-plane resolution, the paper's curve terms); the
 //! gyroscopic moment of a spinning rigid wheel, Euler's equations (e.g. Iwnicki (ed.),
 //! *Handbook of Railway Vehicle Dynamics*, wheelset equations of motion \[L\]).
 
@@ -236,7 +236,7 @@ mod tests {
         let phi = libm::fabs(f.bodies.car_body.roll_rad);
         let r = 240.0;
         let a_u = V_MPS * V_MPS / r * libm::cos(phi) - 9.81 * libm::sin(phi);
-        // physics-data §7 at b_c = 1.135 m: 0.242 m/s² (small-angle forms).
+        // docs/models.md §7 at b_c = 1.135 m: 0.242 m/s² (small-angle forms).
         assert!(libm::fabs(a_u - 0.242) < 2e-3, "{a_u}");
         // Toward the outer (right, −y) rail on this left-hand curve, per unit mass, for
         // every body (all stations are on the arc).

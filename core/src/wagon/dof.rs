@@ -31,7 +31,7 @@
 //! (wheelset number w + 1, then the side).
 
 /// Number of wagon degrees of freedom: car body 6 + 2 bolsters × 6 + 4 side frames × 6 +
-/// 4 wheelsets × 3 + 8 wheels × 3 (physics-data §0, "DOF bookkeeping").
+/// 4 wheelsets × 3 + 8 wheels × 3 (docs/parameters.md §0, "DOF bookkeeping").
 pub const WAGON_DOF: usize = 78;
 
 /// First index of the bolsters' DOFs.

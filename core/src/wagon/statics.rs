@@ -38,8 +38,8 @@
 //! The result is checked: a residual above [`RESIDUAL_TOLERANCE`] × weight is a
 //! [`StaticsError::NotConverged`].
 //!
-//! SOURCE: Hertz stiffness, physics-data §3.1 via [`crate::contact::hertz`]; rail crown
-//! R300, physics-data §2.1/§5.
+//! SOURCE: Hertz stiffness, docs/models.md §3.1 via [`crate::contact::hertz`]; rail crown
+//! R300, docs/parameters.md §2.1/§5.
 
 use super::assembly::{ElementState, contact_lever_m, element_forces};
 use super::body_loads::body_loads;
@@ -50,7 +50,7 @@ use crate::params::WagonParams;
 use crate::{ParamError, Short, ValidRange};
 use core::fmt;
 
-/// Transverse radius of the rail crown under a tread contact (m). SOURCE: physics-data
+/// Transverse radius of the rail crown under a tread contact (m). SOURCE: docs/parameters.md
 /// §2.1/§5 (R300 crown of UIC60/AS60-type heads).
 pub const RAIL_CROWN_RADIUS_M: f64 = 0.3;
 

@@ -220,7 +220,7 @@ mod tests {
 
     #[test]
     fn wavelength_is_speed_over_frequency() {
-        // The paper's check (physics-data.md §8): 23.5 Hz at 50 km/h is 0.591 m.
+        // The paper's check (docs/parameters.md §8): 23.5 Hz at 50 km/h is 0.591 m.
         assert!((wavelength_m(50.0 / 3.6, 23.5) - 0.591).abs() < 5e-4);
     }
 }

@@ -173,7 +173,7 @@ pub struct SupportReport {
 /// The closed-form references, for comparison only.
 #[derive(Debug, Clone, Serialize)]
 pub struct ClosedForm {
-    /// Timoshenko pinned-pinned, vertical, Hz (physics-data.md §4 formula).
+    /// Timoshenko pinned-pinned, vertical, Hz (docs/models.md §4 formula).
     pub timoshenko_vertical_hz: f64,
     /// Timoshenko pinned-pinned, lateral, Hz.
     pub timoshenko_lateral_hz: f64,

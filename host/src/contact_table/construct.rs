@@ -1,6 +1,6 @@
 //! The generator of the shipped profiles in `host/profiles/`.
 //!
-//! No public coordinates of the ANZR-1 wheel or the AS60 rail exist (physics-data.md §5),
+//! No public coordinates of the ANZR-1 wheel or the AS60 rail exist (docs/parameters.md §5),
 //! so railslip constructs its own narrow-gauge profiles from lines and circular arcs with
 //! tangent blends, and says so in each file's header. None of them is a measured profile.
 //!
@@ -493,7 +493,7 @@ fn header(title: &str, body: &[&str]) -> Vec<String> {
     let mut h = vec![
         format!("railslip shipped profile: {title}"),
         "Constructed by railslip (host/src/contact_table/construct.rs); NOT a measured profile.".into(),
-        "No public ANZR-1 wheel or AS60 rail coordinates exist (shared/reference/physics-data.md 5).".into(),
+        "No public ANZR-1 wheel or AS60 rail coordinates exist (docs/parameters.md §5).".into(),
         "Regenerate: RAILSLIP_REGENERATE_PROFILES=1 cargo test -p railslip shipped_profiles_match_the_generator".into(),
         String::new(),
     ];

@@ -19,7 +19,7 @@ pub const DEFAULT_GAUGE_M: f64 = 1.065;
 /// SOURCE: [L] 1067 mm-gauge wheelsets are commonly set to a 991 mm back-to-back
 /// (1067 − 991 = 76 mm); railslip keeps the difference when the gauge changes.
 pub const GAUGE_MINUS_BACK_TO_BACK_M: f64 = 0.076;
-/// Nominal rolling radius, m: the QR 18 bogie wheel, Ø 851 mm (physics-data.md §1.2).
+/// Nominal rolling radius, m: the QR 18 bogie wheel, Ø 851 mm (docs/parameters.md §1.2).
 pub const DEFAULT_WHEEL_RADIUS_M: f64 = 0.425;
 /// Rail inclination (tangent of the cant of the rail in the sleeper towards the track
 /// centre): 1:20.

@@ -267,7 +267,7 @@ fn new_wheel_flank_and_gauge_corner_curvatures() {
 
 #[test]
 fn worn_conicity_is_clearly_above_new() {
-    // physics-data.md §5: new 1:20 tread ≈ 0.05, new ANZR-1 on AS60 0.1–0.25, worn hollow
+    // docs/parameters.md §5: new 1:20 tread ≈ 0.05, new ANZR-1 on AS60 0.1–0.25, worn hollow
     // 0.3–0.6 [L]. The shipped worn wheel, shaped to meet the rigid-bogie requirement
     // (`worn_pair_meets_the_rigid_bogie_requirement_continuously`), sits just below that
     // range, as does the measured hollow-worn wheel on the same rail (0.247). railslip's

@@ -121,7 +121,7 @@ pub fn markdown(summaries: &[Summary], findings: &[Finding]) -> String {
     }
     let _ = writeln!(
         md,
-        "\nEvery other value is from physics-data.md, with its provenance in core's \
+        "\nEvery other value is from docs/parameters.md, with its provenance in core's \
          parameter docs. The paper's own wagon table (its Appendix) could not be read, so \
          parameter-for-parameter agreement with the paper's model is not claimed.\n"
     );

@@ -24,7 +24,7 @@
 //! **What comes out of the model.** The bogie's rotation (yaw) resistance: under a relative
 //! yaw ψ every point slips tangentially, `u_i = ψ·R` along the rim, and at full sliding the
 //! friction moment is `M_z = Σ μ·N_i·R = μ·W·R` for the bowl load W. A bowl of uniform
-//! pressure over a disk of radius R would give `(2/3)·μ·W·R` (physics-data §1.2); four rim
+//! pressure over a disk of radius R would give `(2/3)·μ·W·R` (docs/parameters.md §1.2); four rim
 //! points, like any rim-bearing (ring) contact, give 1.5× that. The choice of rim points
 //! follows the model this code reproduces ("four point contacts per bowl", ARCHITECTURE.md)
 //! and the hollow wear of service bowls, which bear on the rim; to reproduce the
@@ -41,8 +41,8 @@
 //! # Step-size margin (h = 1e-4 s)
 //!
 //! These forces are nonlinear and evaluated at the predicted state, so the stiffest mode they
-//! close must satisfy h·ω < 2 (ARCHITECTURE.md integration; physics-data §6). With the
-//! defaults and the bolster of physics-data §1.2 (650 kg, pitch inertia 13 kg m²), the car
+//! close must satisfy h·ω < 2 (ARCHITECTURE.md integration; docs/models.md §6). With the
+//! defaults and the bolster of docs/parameters.md §1.2 (650 kg, pitch inertia 13 kg m²), the car
 //! body (≈ 49 t per bowl) being far heavier:
 //!
 //! - bolster bounce on the bowl: ω = √(4·k_v/m_b) = √(1e9/650) ≈ 1 240 rad/s, h·ω ≈ 0.12;
@@ -55,7 +55,7 @@
 //! plane z = 0 of the reference point; the plate's rocking does not move the contact points
 //! round the rim; the rim stop is elastic and frictionless.
 //!
-//! SOURCE: physics-data §1.2 (bowl Ø 0.30–0.36 m, dry friction 0.2–0.4, vertical contact
+//! SOURCE: docs/parameters.md §1.2 (bowl Ø 0.30–0.36 m, dry friction 0.2–0.4, vertical contact
 //! ~1e9 N/m, uniform-pressure moment); friction law: [`spring_slider`].
 
 use super::motion::{Displacement, Load, Velocity};
@@ -74,11 +74,11 @@ pub const POINT_DIRECTIONS: [[f64; 2]; 4] = [[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Params {
-    /// Radius of the contact points `R` (m), > 0. Default 0.165 m (physics-data §1.2, bowl
+    /// Radius of the contact points `R` (m), > 0. Default 0.165 m (docs/parameters.md §1.2, bowl
     /// Ø 0.30–0.36 m: the middle, on the rim).
     pub radius_m: f64,
     /// Vertical contact stiffness of one point `k_v` (N/m), > 0. Default 2.5e8 N/m
-    /// (physics-data §1.2, ~1e9 N/m for the bowl, over four points).
+    /// (docs/parameters.md §1.2, ~1e9 N/m for the bowl, over four points).
     pub vertical_n_per_m: f64,
     /// Vertical contact damping of one point `c_v` (N s/m), ≥ 0. Default 4.0e4 N s/m
     /// (calibrated: ζ ≈ 0.1 in the bolster's bounce on the bowl, 4·c_v = 0.2·√(4k_v·650 kg),
@@ -89,7 +89,7 @@ pub struct Params {
     /// preloads ([`StaticBasis::centre_bowl_load_n`]).
     pub preload_n: f64,
     /// Friction coefficient μ of the plate on the bowl (dimensionless), in [0, 1]. Default 0.3
-    /// (physics-data §1.2, dry 0.2–0.4: the middle).
+    /// (docs/parameters.md §1.2, dry 0.2–0.4: the middle).
     pub mu: f64,
     /// Tangential (pre-sliding) stiffness of one point `k_t` (N/m), > 0. Default 1e8 N/m
     /// (calibrated: pre-sliding displacement μP/k_t ≈ 0.32 mm loaded, small against the
@@ -97,7 +97,7 @@ pub struct Params {
     /// the module docs).
     pub tangential_n_per_m: f64,
     /// Radial clearance of the rim stop `g` (m), ≥ 0. Default 3 mm (calibrated: a worn
-    /// centre plate's radial play; not in physics-data).
+    /// centre plate's radial play; no public value).
     pub rim_clearance_m: f64,
     /// Rim-stop stiffness `k_stop` (N/m), > 0. Default 1e8 N/m (calibrated: as stiff as the
     /// friction points together over a few millimetres, h·ω ≈ 0.04 on the bolster).
@@ -366,7 +366,7 @@ mod tests {
         );
         // Hand value: 0.3 · 430 690 N · 0.165 m = 21 319 N m.
         assert!(rel(-out.load.yaw_n_m, 21_319.155) < 1e-6);
-        // Against the uniform-pressure disk of physics-data §1.2, (2/3)·μ·W·R: 1.5×.
+        // Against the uniform-pressure disk of docs/parameters.md §1.2, (2/3)·μ·W·R: 1.5×.
         let disk = 2.0 / 3.0 * p.mu * w * p.radius_m;
         assert!(rel(-out.load.yaw_n_m / disk, 1.5) < 1e-12);
         // Pure yaw: no net force, no roll or pitch moment.
@@ -550,7 +550,7 @@ mod tests {
 
     #[test]
     fn step_size_margin_at_1e_minus_4_s() {
-        // The h·ω figures quoted in the module docs, from the defaults and physics-data
+        // The h·ω figures quoted in the module docs, from the defaults and docs/parameters.md
         // §1.2's bolster (650 kg, pitch inertia 13 kg m²).
         let p = Params::loaded();
         let (m_b, i_pitch, h) = (650.0, 13.0, 1e-4);

@@ -47,7 +47,7 @@
 //!   `wedge.angle_rad`. Laws assume validated parameters; with unvalidated ones they still
 //!   do not panic, but their results are meaningless.
 //!
-//! Provenance tags in the field docs refer to `physics-data.md` sections (§1.1 Barber-truck
+//! Provenance tags in the field docs refer to `docs/parameters.md` sections (§1.1 Barber-truck
 //! model values, §1.2 suggested narrow-gauge defaults, §8 checks); "calibrated: …" says why
 //! railslip chose a value where no public number exists.
 

@@ -17,11 +17,11 @@
 //! on the load).
 //!
 //! SOURCE: the stiffnesses are the Barber-truck "wheelbox" values of the public MBSim model
-//! (physics-data §1.1, leo-bart/mbsim-wagons `src/barbertruck.cpp`), which §1.2 recommends
+//! (docs/parameters.md §1.1, leo-bart/mbsim-wagons `src/barbertruck.cpp`), which §1.2 recommends
 //! for the primary. That model has no adapter damping; the damping here is railslip's, a
 //! stiffness-proportional `c_j = β·k_j` with β = 1e-4 s (see the fields).
 //!
-//! Assumptions and range: linear, so no adapter clearance or friction (physics-data §1.2's
+//! Assumptions and range: linear, so no adapter clearance or friction (docs/parameters.md §1.2's
 //! alternative, a stiff vertical link with lateral clearance and friction, is not modelled);
 //! small rotations; displacements of a few millimetres.
 
@@ -41,7 +41,7 @@ pub const DEFAULT_DAMPING_FACTOR_S: f64 = 1.0e-4;
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Params {
-    /// Longitudinal stiffness (N/m), > 0. Default 13 134 500 N/m (physics-data §1.1,
+    /// Longitudinal stiffness (N/m), > 0. Default 13 134 500 N/m (docs/parameters.md §1.1,
     /// Barber wheelbox, longitudinal).
     pub longitudinal_n_per_m: f64,
     /// Lateral stiffness (N/m), > 0. Default 8 756 300 N/m (§1.1, Barber wheelbox, lateral).

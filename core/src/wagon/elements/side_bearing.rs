@@ -26,14 +26,14 @@
 //!
 //! **Friction off by default.** Real constant-contact bearers add yaw friction at their caps
 //! (it is their purpose against hunting), but neither the paper's model as described
-//! (ARCHITECTURE.md: "constant-contact side bearings: vertical springs") nor physics-data
-//! gives a cap friction coefficient, so the default is μ = 0: the bogie's rotation resistance
+//! (ARCHITECTURE.md: "constant-contact side bearings: vertical springs") nor the parameter sources
+//! (docs/parameters.md §1.2) give a cap friction coefficient, so the default is μ = 0: the bogie's rotation resistance
 //! then comes from the centre bowl alone. Set `mu` (typically 0.2–0.4 \[L\]) to add it.
 //!
 //! Assumptions and range: the bearer cap is a point at the bolster centre line's height of
 //! the bowl plane; no damping; no solid stop (the caps' travel limit is not modelled).
 //!
-//! SOURCE: physics-data §1.2 (constant-contact side bearers: preload 20–30 kN, k ≈ 1–2 MN/m,
+//! SOURCE: docs/parameters.md §1.2 (constant-contact side bearers: preload 20–30 kN, k ≈ 1–2 MN/m,
 //! lateral spacing ≈ 1.0–1.27 m \[L\]); friction law: [`spring_slider`].
 
 use super::motion::{Displacement, Load};
@@ -47,13 +47,13 @@ use crate::{ParamError, ValidRange};
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Params {
     /// Force of one bearer at the nominal (installed) height `P` (N), ≥ 0. Default 25 kN
-    /// (physics-data §1.2, 20–30 kN: the middle), loaded and tare.
+    /// (docs/parameters.md §1.2, 20–30 kN: the middle), loaded and tare.
     pub preload_n: f64,
-    /// Vertical stiffness of one bearer `k` (N/m), > 0. Default 1.5e6 N/m (physics-data §1.2,
+    /// Vertical stiffness of one bearer `k` (N/m), > 0. Default 1.5e6 N/m (docs/parameters.md §1.2,
     /// 1–2 MN/m: the middle).
     pub vertical_n_per_m: f64,
     /// Lateral distance between the two bearers `s` (m), > 0. Default 1.1 m (calibrated:
-    /// inside physics-data §1.2's 1.0–1.27 m, toward its lower end because the narrow-gauge
+    /// inside docs/parameters.md §1.2's 1.0–1.27 m, toward its lower end because the narrow-gauge
     /// side frames are ≈ 1.65 m apart (§1.2) against ≈ 2.2 m in the Barber model (§1.1)).
     pub lateral_spacing_m: f64,
     /// Cap friction coefficient μ (dimensionless), in [0, 1]. Default 0: friction off (see

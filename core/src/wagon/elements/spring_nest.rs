@@ -33,14 +33,14 @@
 //! deflection plus a few centimetres).
 //!
 //! **Checks.** Loaded static deflection 50.9 mm (60.9 mm if the nest carried the whole side
-//! load alone), inside physics-data §1.2's 45–65 mm. Loaded car-body bounce
+//! load alone), inside docs/parameters.md §1.2's 45–65 mm. Loaded car-body bounce
 //! `f = (1/2π)·√(4k/m)` = 2.03 Hz on the four nests, 2.22 Hz with the wedge springs in
-//! parallel, inside the issue's 1.5–4 Hz band. physics-data §8's "≈ 2.9 Hz loaded with
+//! parallel, inside the issue's 1.5–4 Hz band. docs/parameters.md §8's "≈ 2.9 Hz loaded with
 //! 4 MN/m per nest" does not follow from its own §1.2 numbers (45–65 mm of static deflection
 //! means 1.95–2.35 Hz); 2.9 Hz is what eight such nests would give. The stiffness and the
 //! deflection are kept; the 2.9 Hz figure is flagged, not matched.
 //!
-//! SOURCE: stiffnesses physics-data §1.2 ("bolster spring nest, vertical, per side 4.0e6",
+//! SOURCE: stiffnesses docs/parameters.md §1.2 ("bolster spring nest, vertical, per side 4.0e6",
 //! "lateral, per side 2.0e6"); proportional damping §1.1 (Barber model, 0.002–0.004 × k).
 
 use super::static_load::StaticBasis;
@@ -48,7 +48,7 @@ use super::stored_energy::{linear_j, preloaded_compression_j};
 use super::wedge;
 use crate::{ParamError, ValidRange};
 
-/// Default vertical stiffness of one nest (N/m). SOURCE: physics-data §1.2 (3.5–5 MN/m per
+/// Default vertical stiffness of one nest (N/m). SOURCE: docs/parameters.md §1.2 (3.5–5 MN/m per
 /// side, suggested 4.0e6).
 pub const DEFAULT_VERTICAL_N_PER_M: f64 = 4.0e6;
 
@@ -57,9 +57,9 @@ pub const DEFAULT_VERTICAL_N_PER_M: f64 = 4.0e6;
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Params {
-    /// Vertical stiffness `k_z` (N/m), > 0. Default 4.0e6 N/m (physics-data §1.2).
+    /// Vertical stiffness `k_z` (N/m), > 0. Default 4.0e6 N/m (docs/parameters.md §1.2).
     pub vertical_n_per_m: f64,
-    /// Lateral shear stiffness `k_y` (N/m), > 0. Default 2.0e6 N/m (physics-data §1.2,
+    /// Lateral shear stiffness `k_y` (N/m), > 0. Default 2.0e6 N/m (docs/parameters.md §1.2,
     /// lateral/vertical ≈ 0.4–0.6 for coil nests).
     pub lateral_n_per_m: f64,
     /// Longitudinal shear stiffness `k_x` (N/m), > 0. Default 2.0e6 N/m (calibrated: a coil
@@ -71,7 +71,7 @@ pub struct Params {
     /// loaded δ_s = 50.9 mm, tare 7.3 mm).
     pub preload_n: f64,
     /// Stiffness-proportional damping factor β (s), ≥ 0: `c = β·k` in every direction.
-    /// Default 0.002 s (physics-data §1.1, lower end of the Barber model's 0.002–0.004:
+    /// Default 0.002 s (docs/parameters.md §1.1, lower end of the Barber model's 0.002–0.004:
     /// coil nests are nearly undamped; the wedges damp the suspension). Gives ζ ≈ 1.2 % in
     /// the loaded car-body bounce.
     pub damping_factor_s: f64,
@@ -85,7 +85,7 @@ impl Default for Params {
 }
 
 impl Params {
-    /// The loaded nest (physics-data §1.2 loads, [`StaticBasis::LOADED`]).
+    /// The loaded nest (docs/parameters.md §1.2 loads, [`StaticBasis::LOADED`]).
     pub fn loaded() -> Self {
         Self::for_basis(&StaticBasis::LOADED)
     }
@@ -196,7 +196,7 @@ mod tests {
         // Hand value: 243 533.25 N / (4.0e6 + 2·393 046) N/m = 50.88 mm.
         assert!((d - 0.050_884).abs() < 1e-6, "{d}");
         assert!((0.045..=0.065).contains(&d));
-        // physics-data §1.2's own basis, the whole ≈245 kN side load on the nest alone:
+        // docs/parameters.md §1.2's own basis, the whole ≈245 kN side load on the nest alone:
         // 243 533 / 4.0e6 = 60.9 mm, also inside the range.
         let alone = StaticBasis::LOADED.side_load_n() / p.vertical_n_per_m;
         assert!((0.045..=0.065).contains(&alone), "{alone}");
@@ -217,7 +217,7 @@ mod tests {
 
     #[test]
     fn car_body_bounce_frequency() {
-        // f = (1/2π)·√(4k/m), 98 t car body on 4 nests (physics-data §8 check formula).
+        // f = (1/2π)·√(4k/m), 98 t car body on 4 nests (docs/parameters.md §8 check formula).
         let m = StaticBasis::LOADED.car_body_mass_kg;
         let k = Params::loaded().vertical_n_per_m;
         let f = libm::sqrt(4.0 * k / m) / (2.0 * PI);
@@ -238,7 +238,7 @@ mod tests {
 
     #[test]
     fn physics_data_2_9_hz_counts_eight_nests() {
-        // physics-data §1.2/§8 quote "≈ 2.9 Hz loaded with 4 MN/m per nest", but a 98 t body
+        // docs/parameters.md §1.2/§8 quote "≈ 2.9 Hz loaded with 4 MN/m per nest", but a 98 t body
         // on 4 nests of 4 MN/m bounces at 2.03 Hz, and 45–65 mm of static deflection means
         // 1.95–2.35 Hz. The 2.9 Hz figure is what 8 such nests give. We keep the documented
         // stiffness and deflection and flag the frequency; this test records the arithmetic.

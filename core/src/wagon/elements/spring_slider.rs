@@ -62,7 +62,7 @@ pub struct Params {
     /// element that uses the slider sets its own.
     pub stiffness_n_per_m: f64,
     /// Coulomb friction coefficient μ (dimensionless), in [0, 1]. Default 0.3: the centre-bowl
-    /// value (physics-data §1.2, dry 0.2–0.4).
+    /// value (docs/parameters.md §1.2, dry 0.2–0.4).
     pub mu: f64,
     /// Viscous damping `c` in parallel with the element while in contact (N s/m), ≥ 0.
     /// Default 0 (calibrated: dry contacts; set > 0 only to damp the pre-sliding oscillation).

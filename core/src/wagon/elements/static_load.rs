@@ -18,11 +18,11 @@
 //! own [`StaticBasis`] (every load-dependent element has a `for_basis` constructor), or the
 //! nominal position is no longer an equilibrium and the run starts with a transient.
 
-/// Wedges per bogie side, one on each side of the bolster end. SOURCE: physics-data §1.2
+/// Wedges per bogie side, one on each side of the bolster end. SOURCE: docs/parameters.md §1.2
 /// ("wedge spring ≈ 0.39 MN/m each, 2 per side").
 pub const WEDGES_PER_SIDE: usize = 2;
 
-/// Side bearers per bolster, one each side of the centre bowl. SOURCE: physics-data §1.2
+/// Side bearers per bolster, one each side of the centre bowl. SOURCE: docs/parameters.md §1.2
 /// ("side bearers, lateral spacing"): a pair per bolster.
 pub const SIDE_BEARERS_PER_BOLSTER: usize = 2;
 
@@ -31,12 +31,12 @@ pub const SIDE_BEARERS_PER_BOLSTER: usize = 2;
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct StaticBasis {
-    /// Car body mass (kg), payload included. Loaded: 98 000 kg (physics-data §1.2, \[D\]:
+    /// Car body mass (kg), payload included. Loaded: 98 000 kg (docs/parameters.md §1.2, \[D\]:
     /// 106 t gross minus 4 wheelsets, 4 side frames and 2 bolsters). Tare: 13 000 kg
-    /// (calibrated: a 106 t, 26.5 t-axle-load coal wagon tares at about 21 t [L, not in
-    /// physics-data]; minus the 7.9 t of running gear of §1.2 leaves ≈ 13 t).
+    /// (calibrated: a 106 t, 26.5 t-axle-load coal wagon tares at about 21 t [L, not in a
+    /// public source]; minus the 7.9 t of running gear of docs/parameters.md §1.2 leaves ≈ 13 t).
     pub car_body_mass_kg: f64,
-    /// Mass of one bolster (kg). 650 kg, both loaded and tare (physics-data §1.2, \[D\]).
+    /// Mass of one bolster (kg). 650 kg, both loaded and tare (docs/parameters.md §1.2, \[D\]).
     pub bolster_mass_kg: f64,
     /// Gravitational acceleration (m/s²), acting down (−z). 9.81 m/s² (standard gravity
     /// rounded); the wagon assembly must use the same value for the nominal position to be
@@ -45,7 +45,7 @@ pub struct StaticBasis {
 }
 
 impl StaticBasis {
-    /// The loaded wagon (physics-data §1.2).
+    /// The loaded wagon (docs/parameters.md §1.2).
     pub const LOADED: Self = Self {
         car_body_mass_kg: 98_000.0,
         bolster_mass_kg: 650.0,
@@ -102,7 +102,7 @@ mod tests {
         let expected = (b.car_body_mass_kg + 2.0 * b.bolster_mass_kg) * b.gravity_mps2;
         assert!((total - expected).abs() < 1e-9 * expected);
         // Hand value: (98 000·9.81/2 + 650·9.81)/2 = 243 533.25 N, the "≈245 kN per nest"
-        // of physics-data §1.2.
+        // of docs/parameters.md §1.2.
         assert!((b.side_load_n() - 243_533.25).abs() < 1e-6);
         // The bowl and the two side bearers share the bogie load.
         let p_sb = 25_000.0;

@@ -3,7 +3,7 @@
 //!
 //! # Which wedge
 //!
-//! The *variable-damping* arrangement of the Barber-type bogie (physics-data §1.1, whose
+//! The *variable-damping* arrangement of the Barber-type bogie (docs/parameters.md §1.1, whose
 //! values are the Barber model's): the wedge's control spring stands on the side frame's
 //! spring seat beside the nest, so its load follows the bolster's deflection, and the
 //! friction force follows the load on the car. The *constant-damping* (Ride Control)
@@ -99,7 +99,7 @@
 //! above). θ is the angle between the column face and the sloping face, the definition of
 //! the wedge patents ("in the order of 35 degrees relative to the column surface", US
 //! application 09/772,275 as quoted in BPAI appeal 2003-0387) and of the Barber model's
-//! "bolster-face angle" (physics-data §1.1). Values: §1.1 (angle, control spring), §1.2
+//! "bolster-face angle" (docs/parameters.md §1.1). Values: §1.1 (angle, control spring), §1.2
 //! (friction coefficient).
 
 use super::spring_nest;
@@ -109,7 +109,7 @@ use super::stored_energy::{pre_sliding_j, preloaded_compression_j};
 use crate::{ParamError, ValidRange};
 use core::f64::consts::{FRAC_PI_2, PI};
 
-/// Default control-spring stiffness of one wedge (N/m). SOURCE: physics-data §1.1 (Barber
+/// Default control-spring stiffness of one wedge (N/m). SOURCE: docs/parameters.md §1.1 (Barber
 /// model, wedge spring vertical 393 046 N/m; §1.2 "≈ 0.39 MN/m each, 2 per side").
 pub const DEFAULT_SPRING_N_PER_M: f64 = 393_046.0;
 
@@ -119,13 +119,13 @@ pub const DEFAULT_SPRING_N_PER_M: f64 = 393_046.0;
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Params {
     /// Wedge angle θ (rad) between the column face and the sloped face, in
-    /// (atan μ, π/2). Default 36.3° = 0.63355 rad (physics-data §1.1, Barber bolster-face
+    /// (atan μ, π/2). Default 36.3° = 0.63355 rad (docs/parameters.md §1.1, Barber bolster-face
     /// angle; §1.2 range 32–40°).
     pub angle_rad: f64,
     /// Friction coefficient μ of the column face (dimensionless), in [0, 1] and below
-    /// tan θ. Default 0.35 (physics-data §1.2, 0.3–0.4 \[L\]; the middle).
+    /// tan θ. Default 0.35 (docs/parameters.md §1.2, 0.3–0.4 \[L\]; the middle).
     pub mu: f64,
-    /// Control-spring stiffness `k_w` (N/m), > 0. Default 393 046 N/m (physics-data §1.1).
+    /// Control-spring stiffness `k_w` (N/m), > 0. Default 393 046 N/m (docs/parameters.md §1.1).
     pub spring_n_per_m: f64,
     /// Control-spring load at the nominal position `P` (N), ≥ 0. Default: loaded 19 999.6 N,
     /// tare 2 880.1 N: `k_w·δ_s`, the spring compressing with the nest from the same free
