@@ -6,7 +6,7 @@
 //! Source: the paper, §2 and Figure 1 ("before the creep saturation point μs Nc … after
 //! the saturation point, the wheel slides on the rail and the friction force will be
 //! μk Nc"), §4.3 (the wheel keeps slipping while "the calculated creep force is still
-//! larger than the static friction force"); ARCHITECTURE.md, wheel–rail contact.
+//! larger than the static friction force"); docs/models.md §3.3.
 //!
 //! With the linear Kalker forces F_lin = (Fx, Fy, Mz) of [`super::kalker`], the normal force
 //! N, and the *stick force* F_stick = Johnson–Vermeulen saturation of F_lin at μs

@@ -26,7 +26,7 @@
 //! friction moment is `M_z = Σ μ·N_i·R = μ·W·R` for the bowl load W. A bowl of uniform
 //! pressure over a disk of radius R would give `(2/3)·μ·W·R` (docs/parameters.md §1.2); four rim
 //! points, like any rim-bearing (ring) contact, give 1.5× that. The choice of rim points
-//! follows the model this code reproduces ("four point contacts per bowl", ARCHITECTURE.md)
+//! follows the model this code reproduces (four point contacts per bowl, docs/models.md §2)
 //! and the hollow wear of service bowls, which bear on the rim; to reproduce the
 //! uniform-pressure moment instead, set `radius_m` to (2/3)·R. The roll and pitch moments
 //! come from the differential point loads: `M_x = −2·k_v·R²·θ_x` while all four points are
@@ -41,7 +41,7 @@
 //! # Step-size margin (h = 1e-4 s)
 //!
 //! These forces are nonlinear and evaluated at the predicted state, so the stiffest mode they
-//! close must satisfy h·ω < 2 (ARCHITECTURE.md integration; docs/models.md §6). With the
+//! close must satisfy h·ω < 2 (docs/models.md §6). With the
 //! defaults and the bolster of docs/parameters.md §1.2 (650 kg, pitch inertia 13 kg m²), the car
 //! body (≈ 49 t per bowl) being far heavier:
 //!

@@ -14,7 +14,7 @@
 //!
 //! and likewise for velocities. A force `f` applied to B at `p` is equivalent to `f` at the
 //! reference point plus the moment `p × f`. This is the same first-order kinematics as the
-//! wagon model's (ARCHITECTURE.md: "element forces use linearised kinematics"); it is valid
+//! wagon model's (docs/models.md §1: element kinematics are linearised); it is valid
 //! for rotations of a few tens of milliradians.
 
 /// Displacement of the upper body B relative to the lower body A at an element's reference

@@ -26,7 +26,7 @@
 //!
 //! **Friction off by default.** Real constant-contact bearers add yaw friction at their caps
 //! (it is their purpose against hunting), but neither the paper's model as described
-//! (ARCHITECTURE.md: "constant-contact side bearings: vertical springs") nor the parameter sources
+//! (docs/models.md §2: constant-contact vertical springs) nor the parameter sources
 //! (docs/parameters.md §1.2) give a cap friction coefficient, so the default is μ = 0: the bogie's rotation resistance
 //! then comes from the centre bowl alone. Set `mu` (typically 0.2–0.4 \[L\]) to add it.
 //!
