@@ -14,11 +14,14 @@
 //!   ([`contact::table`]).
 //! - [`track`]: two Timoshenko rails on discrete sleeper supports, as a moving window of
 //!   Fourier modes.
-//! - [`wagon`]: the three-piece-bogie wagon; so far its connection elements
-//!   ([`wagon::elements`]): bearing adapters, spring nests, friction wedges, centre bowls and
-//!   side bearings, with friction as elasto-plastic spring–sliders.
-//! - [`params`]: the model's inputs as plain `Copy` data with provenance-documented
-//!   defaults; so far the wagon's ([`params::WagonParams`], loaded and tare).
+//! - [`wagon`]: the three-piece-bogie wagon, 78 DOF: its bodies, frames and connection
+//!   elements ([`wagon::elements`]: bearing adapters, spring nests, friction wedges, centre
+//!   bowls and side bearings, with friction as elasto-plastic spring–sliders).
+//! - [`params`]: the wagon's inputs as plain `Copy` data with provenance-documented
+//!   defaults ([`params::WagonParams`], loaded and tare); the track's and the simulation's
+//!   live beside their models ([`track`], [`sim`]).
+//! - [`sim`]: the coupled simulation, which owns the state and advances wagon, rails and
+//!   contacts by one fixed step h; its outputs, energy, state hash and snapshots.
 //!
 //! Laws are pure functions of their inputs: no state, no I/O, no clock. Parameters are plain
 //! `Copy` data in SI units and are validated once, with a typed [`ParamError`] naming the

@@ -4,11 +4,15 @@
 //! same code the user runs. All I/O, parsing, clocks and threads live in this crate; the
 //! physics lives in [`railslip_core`].
 //!
-//! - [`cli`]: the argument structure and the command handlers;
-//! - [`contact_table`]: wheel and rail profiles, and the contact-geometry tables built from
-//!   them for core;
-//! - [`error`]: the host error type, which carries file, line and key;
-//! - [`realtime`]: SCHED_FIFO, CPU affinity and locked memory for `hil` and `budget`.
+//! Data flows one way: a scenario ([`scenario`]) gives the parameters and the contact
+//! table ([`contact_table`]); [`plant`] builds the simulation at its mode count; [`run`],
+//! [`sweep`], [`converge`], [`report`] and [`modes`] drive it and analyse what it outputs
+//! ([`analysis`], [`track_analysis`], [`wagon_analysis`]); [`plots`] and the files are the
+//! sinks. [`hil`] serves the plant on CAN in real time ([`realtime`], [`wakeup`],
+//! [`budget`]); [`fmu`] packages it for FMI importers. [`cli`] holds the argument structure
+//! and the command handlers, [`error`] the error type (file, line and key), [`limits`] the
+//! resource limits on input, and [`atomic_write`], [`snapshot_file`], [`parallel`] and
+//! [`show`] the shared plumbing.
 
 pub mod analysis;
 pub mod atomic_write;

@@ -1,4 +1,4 @@
-//! Bit-exact determinism (issue 7): the same scenario gives the same state hash at every
+//! Bit-exact determinism: the same scenario gives the same state hash at every
 //! checkpoint run twice in one process, in two threads at once, and in two processes; the
 //! CLI's snapshot and resume, each in its own process, add up to the uninterrupted run;
 //! and the built-in paper scenarios reproduce the golden hashes checked in at

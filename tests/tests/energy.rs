@@ -1,4 +1,4 @@
-//! The coupled model's energy balance (issue 4): free vibration without damping or
+//! The coupled model's energy balance: free vibration without damping or
 //! friction conserves energy to the integrator's order, and the friction elements never
 //! add energy.
 //!

@@ -1,4 +1,4 @@
-//! The real-time path allocates nothing (issue 7): a counting global allocator sees zero
+//! The real-time path allocates nothing: a counting global allocator sees zero
 //! allocations and deallocations over 10 000 steps of the full model, over the CAN codec's
 //! encode path, and over a snapshot and restore into a preallocated buffer.
 //!

@@ -1,4 +1,4 @@
-//! The coupled simulation (issue 4, in progress): static equilibrium, rest on straight
+//! The coupled simulation: static equilibrium, rest on straight
 //! track, the paper's 240 m curve run end to end, determinism, and configuration errors.
 
 use railslip_core::contact::stick_slip::Adhesion;

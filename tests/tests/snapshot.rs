@@ -1,4 +1,4 @@
-//! Snapshots and the state hash (issue 7): a restored run continues bit for bit; every
+//! Snapshots and the state hash: a restored run continues bit for bit; every
 //! kind of bad snapshot is refused with its typed error and leaves the simulation as it
 //! was; the state hash covers every variable a snapshot stores, with NaN payloads
 //! canonicalised.

@@ -1,4 +1,4 @@
-//! Bounded stack (issue 7): `step()` runs on a thread whose whole stack is
+//! Bounded stack: `step()` runs on a thread whose whole stack is
 //! [`STEP_STACK_BYTES`] = 64 KiB, for every valid mode count from 32 to 256 over the
 //! production 30-bay window, with the simulation itself boxed on the heap. The sizes of
 //! `Simulation<M, 29>` are printed (`cargo test -p railslip-tests --test stack --
