@@ -186,10 +186,13 @@ fn friction_elements_never_add_energy() {
 /// The model's own non-conservation (as in the first test, at h/8) on the worn-shape
 /// default wheel. It misses the cone's bound: 8.1 J of the 316 J disturbance (2.6 %), and
 /// 7.7 J without the wheelset's lateral push, so it comes with the vertical and roll
-/// motion. The worn-shape tread moves its contact point about three times as far per mm of
-/// shift as the cone does, and its curvature, hence the Hertz constant, varies along the
-/// tread, which the Hertz energy (2/5)·N·δ, exact for a constant constant, does not follow.
-/// Which of these dominates is not established.
+/// motion. Setting b₀ to the centred contact's own lever does not remove it. The likely
+/// cause: on the default rail the worn-shape wheel's centred contact sits where the rail
+/// head's radius changes from the 300 mm crown to the shoulder, so the rail's curvature at
+/// the contact goes from 3.3 to 10.0 1/m between shifts of −1 and +1 mm (the cone's stays
+/// at 3.3), and with it the Hertz constant; the Hertz energy (2/5)·N·δ, exact for a
+/// constant one, is no potential across that change. Not confirmed by a run with the
+/// constant held.
 #[test]
 #[ignore = "model non-conservation 8.1 J of 316 J (2.6 %) on the worn-shape wheel, bound 0.5 %"]
 fn free_vibration_on_the_worn_shape_wheel_conserves_energy() {
