@@ -74,22 +74,10 @@ pub fn encode<const N: usize>(
     format: Format,
     frames: &mut heapless::Vec<Frame, N>,
 ) -> Result<Encoded, CapacityError> {
-    let free = N - frames.len();
-    if free < CONTACT.len() {
-        return Err(CapacityError {
-            capacity: free,
-            needed: CONTACT.len(),
-        });
-    }
-    let mut done = Encoded::default();
-    for wheel in WheelId::ALL {
-        let (frame, clipped) = encode_contact(wheel, out.wheel(wheel), counter, format);
-        // NOTE: cannot fail, the free slots were checked above.
-        let _ = frames.push(frame);
-        done.frames += 1;
-        done.clipped += usize::from(clipped);
-    }
-    Ok(done)
+    let contacts = WheelId::ALL
+        .into_iter()
+        .map(|wheel| encode_contact(wheel, out.wheel(wheel), counter, format));
+    append(frames, CONTACT.len(), contacts)
 }
 
 /// Appends the sixteen `POINT_Wn_TREAD` / `POINT_Wn_FLANGE` frames of `out` to `frames`, in
@@ -118,23 +106,36 @@ pub fn encode_points<const N: usize>(
     format: Format,
     frames: &mut heapless::Vec<Frame, N>,
 ) -> Result<Encoded, CapacityError> {
+    let points = WheelId::ALL.into_iter().flat_map(|wheel| {
+        Point::ALL.into_iter().map(move |point| {
+            let p = &out.wheel(wheel).points[point.index()];
+            encode_point(wheel, point, p, counter, format)
+        })
+    });
+    append(frames, POINT.len(), points)
+}
+
+/// Appends the `needed` frames `encoded` yields (each with whether a value saturated), or
+/// nothing when fewer than `needed` slots are free. The frames are encoded only once the
+/// room is known.
+fn append<const N: usize>(
+    frames: &mut heapless::Vec<Frame, N>,
+    needed: usize,
+    encoded: impl Iterator<Item = (Frame, bool)>,
+) -> Result<Encoded, CapacityError> {
     let free = N - frames.len();
-    if free < POINT.len() {
+    if free < needed {
         return Err(CapacityError {
             capacity: free,
-            needed: POINT.len(),
+            needed,
         });
     }
     let mut done = Encoded::default();
-    for wheel in WheelId::ALL {
-        for point in Point::ALL {
-            let p = &out.wheel(wheel).points[point.index()];
-            let (frame, clipped) = encode_point(wheel, point, p, counter, format);
-            // NOTE: cannot fail, the free slots were checked above.
-            let _ = frames.push(frame);
-            done.frames += 1;
-            done.clipped += usize::from(clipped);
-        }
+    for (frame, clipped) in encoded {
+        // NOTE: cannot fail, the free slots were checked above.
+        let _ = frames.push(frame);
+        done.frames += 1;
+        done.clipped += usize::from(clipped);
     }
     Ok(done)
 }

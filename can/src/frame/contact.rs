@@ -33,7 +33,7 @@ use railslip_core::contact::stick_slip::Adhesion;
 use railslip_core::sim::WheelOutput;
 use railslip_core::wagon::dof::WheelId;
 
-use super::field::Signal;
+use super::field::{Signal, write_status};
 use super::ids::{CONTACT_ID_BASE, Message, Sender, sid};
 use super::{Format, Frame, FrameId};
 
@@ -198,9 +198,11 @@ pub fn encode_contact(
     clipped |= s.creep_force_factor.put(&mut p, w.creep_force_factor);
     clipped |= s.saturation_value.put(&mut p, w.saturation_value);
     let slip = matches!(w.adhesion, Adhesion::Slip);
-    s.slip.write(&mut p, i64::from(slip));
-    s.clipped.write(&mut p, i64::from(clipped));
-    s.counter.write(&mut p, i64::from(counter & 0x0F));
+    write_status(
+        &mut p,
+        [&s.slip, &s.clipped, &s.counter],
+        (slip, clipped, counter),
+    );
     let id = FrameId::Standard(CONTACT[wheel.index()].id);
     (Frame::from_payload(id, format, p, 8), clipped)
 }

@@ -175,6 +175,18 @@ pub fn payload_of(data: &[u8]) -> u64 {
     u64::from_le_bytes(b)
 }
 
+/// Writes the status bits that close a contact or point frame into `payload`: its `slip`,
+/// `clipped` and publish counter (taken mod 16) signals.
+pub(crate) fn write_status(
+    payload: &mut u64,
+    [slip_signal, clipped_signal, counter_signal]: [&Signal; 3],
+    (slip, clipped, counter): (bool, bool, u8),
+) {
+    slip_signal.write(payload, i64::from(slip));
+    clipped_signal.write(payload, i64::from(clipped));
+    counter_signal.write(payload, i64::from(counter & 0x0F));
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -43,7 +43,7 @@ use railslip_core::contact::stick_slip::Adhesion;
 use railslip_core::sim::{FLANGE, PointOutput, TREAD};
 use railslip_core::wagon::dof::WheelId;
 
-use super::field::Signal;
+use super::field::{Signal, write_status};
 use super::ids::{Message, POINT_ID_BASE, Sender, sid};
 use super::{Format, Frame, FrameId};
 
@@ -250,9 +250,11 @@ pub fn encode_point(
     clipped |= s.slip_velocity_mps.put(&mut payload, p.slip_velocity_mps);
     clipped |= s.frictional_power_w.put(&mut payload, p.frictional_power_w);
     let slip = matches!(p.adhesion, Adhesion::Slip);
-    s.slip.write(&mut payload, i64::from(slip));
-    s.clipped.write(&mut payload, i64::from(clipped));
-    s.counter.write(&mut payload, i64::from(counter & 0x0F));
+    write_status(
+        &mut payload,
+        [&s.slip, &s.clipped, &s.counter],
+        (slip, clipped, counter),
+    );
     let id = FrameId::Standard(POINT[2 * wheel.index() + point.index()].id);
     (Frame::from_payload(id, format, payload, 8), clipped)
 }
