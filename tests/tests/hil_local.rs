@@ -376,6 +376,9 @@ impl Plant for FaultAt {
     fn state_hash(&self) -> u64 {
         self.inner.state_hash()
     }
+    fn static_start(&self) -> railslip_core::sim::StaticStart {
+        self.inner.static_start()
+    }
     fn static_wheel_loads_n(&self) -> &[f64; 8] {
         self.inner.static_wheel_loads_n()
     }

@@ -4,7 +4,11 @@
 //! 1. The wagon's 78 displacements that balance the connection elements, gravity and the
 //!    full contact model (Hertz normal force, and the creep forces of the rolling wheels:
 //!    the spin creep of coned treads is not zero at rest), on undeformed rails: Newton
-//!    with a fixed count ([`crate::wagon::statics::solve_static`]).
+//!    with a fixed count ([`crate::wagon::statics::solve_static`]). Where that has no
+//!    solution near the centred pose (rolling radii that differ there, as with a different
+//!    profile on each rail), the same solve with the wheelsets' guidance held
+//!    ([`Held::wheelset_guidance`]): the run then starts with it released
+//!    ([`StaticStart::Released`]).
 //! 2. The rails' static deflection under the resulting contact loads, K·x = F: conjugate
 //!    gradients with a Jacobi preconditioner, matrix-free through
 //!    [`ModalTrack::apply_stiffness`].
@@ -26,9 +30,9 @@ use crate::contact::table::{CENTRE, Side};
 use crate::track::{ModalTrack, ModalVector, Rail, RailLoad};
 use crate::wagon::assembly::{ElementState, element_forces};
 use crate::wagon::body_loads::{body_loads, gyroscopic_loads};
-use crate::wagon::dof::{self, Translation, WAGON_DOF, WheelsetId};
+use crate::wagon::dof::{self, DofIndex, Translation, WAGON_DOF, WheelsetId};
 use crate::wagon::frames::{WagonFrames, wagon_frames};
-use crate::wagon::statics::{StaticsWorkspace, solve_static};
+use crate::wagon::statics::{Held, StaticsWorkspace, solve_static};
 
 /// Conjugate-gradient iterations at most (it stops earlier at [`CG_TOLERANCE`]).
 const CG_MAX_ITERATIONS: usize = 4000;
@@ -82,8 +86,24 @@ pub(super) fn settle<const MODES: usize, const SUPPORTS: usize>(
     sim.statics = reference_contacts(sim);
     let mut ws = StaticsWorkspace::new();
     let weight_n = sim.params.wagon.total_weight_n();
-    let (q, _) = solve_static(&mut ws, [0.0; WAGON_DOF], |q| residual(sim, q).0, weight_n)
-        .map_err(ConfigError::Statics)?;
+    let solve = |ws: &mut StaticsWorkspace, held: &Held| {
+        solve_static(ws, [0.0; WAGON_DOF], held, |q| residual(sim, q).0, weight_n)
+    };
+    // NOTE: a profile pair whose rolling radii differ at the centred pose (a different
+    // profile on each rail) has no rolling equilibrium near it: the wheelsets would steer
+    // towards a flange, and Newton's step in the wagon's unheld lateral direction is
+    // unbounded. Such a start holds the wheelsets' guidance and releases it at the first
+    // step, so the lead-in settles the wheelsets as a released wagon's would.
+    let (q, start) = match solve(&mut ws, &Held::NONE) {
+        Ok((q, _)) => (q, StaticStart::Free),
+        Err(free_error) => {
+            let held = Held::wheelset_guidance();
+            let (q, _) = solve(&mut ws, &held).map_err(|_| ConfigError::Statics(free_error))?;
+            let (held_force_n, at) = largest_held(&held, &residual(sim, &q).0);
+            (q, StaticStart::Released { held_force_n, at })
+        }
+    };
+    sim.start = start;
     let (_, loads) = residual(sim, &q);
     let xs = sim_contact_x(sim);
     solve_track_statics(&mut sim.track, xs, &loads);
@@ -163,6 +183,39 @@ fn reference_contacts<const MODES: usize, const SUPPORTS: usize>(
         };
     }
     out
+}
+
+/// How the run starts: from the full static equilibrium, or with the wheelsets' guidance
+/// released (see [`settle`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum StaticStart {
+    /// Every DOF in equilibrium: the run starts without a transient.
+    Free,
+    /// The full equilibrium was not found; the wagon is in equilibrium with the wheelsets'
+    /// longitudinal and lateral translations and the wheels' yaw held at the centred pose,
+    /// and those are released at the first step.
+    Released {
+        /// The largest holding force (N) or moment (N m): what the lead-in has to settle.
+        held_force_n: f64,
+        /// The DOF it acts on.
+        at: DofIndex,
+    },
+}
+
+/// The largest held component of `r` and its DOF.
+fn largest_held(held: &Held, r: &[f64; WAGON_DOF]) -> (f64, DofIndex) {
+    let mut best = (0.0, dof::carbody(dof::Axis::X));
+    for (k, v) in r.iter().enumerate() {
+        if held.0[k]
+            && libm::fabs(*v) >= best.0
+            && let Some(d) = DofIndex::new(k)
+        {
+            best = (libm::fabs(*v), d);
+        }
+    }
+    best
 }
 
 fn scratch_friction() -> [[StickSlipState; 2]; WHEELS] {

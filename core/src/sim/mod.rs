@@ -66,6 +66,7 @@ mod wheel_contact;
 pub use self::command::{COMMAND_SPEED_RANGE_MPS, Command, CommandKind};
 pub use self::contact_laws::{ContactLaws, MIN_LATERAL_RELATIVE_PER_M, PointLaw};
 pub use self::energy::Energy;
+pub use self::equilibrium::StaticStart;
 pub use self::error::{ConfigError, Divergence, StepError};
 pub use self::hash::StateHasher;
 pub use self::output::{FLANGE, PointOutput, StepOutput, TREAD, WHEELS, WheelOutput};
@@ -113,6 +114,7 @@ pub struct Simulation<const MODES: usize, const SUPPORTS: usize> {
     conditions: ContactConditions,
     statics: [StaticContact; WHEELS],
     static_load_n: [f64; WHEELS],
+    start: StaticStart,
     state: State,
     initial: (State, TrackState<MODES>),
     output: StepOutput,
@@ -165,6 +167,7 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
             conditions,
             statics: [StaticContact::default(); WHEELS],
             static_load_n: [0.0; WHEELS],
+            start: StaticStart::Free,
             state,
             output: StepOutput::default(),
             fault: None,
@@ -186,6 +189,12 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
     /// The output of the last step (of the static equilibrium before the first).
     pub fn output(&self) -> &StepOutput {
         &self.output
+    }
+
+    /// How the run starts: from the full static equilibrium or with the wheelsets'
+    /// guidance released ([`StaticStart`]).
+    pub fn static_start(&self) -> StaticStart {
+        self.start
     }
 
     /// The wagon's state.

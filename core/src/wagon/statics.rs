@@ -36,7 +36,8 @@
 //! residual has no component in those directions, so the step there is zero, and in every
 //! loaded direction the regularisation only slows convergence by `ε/λ ≈ 1e-7` per step.
 //! The result is checked: a residual above [`RESIDUAL_TOLERANCE`] × weight is a
-//! [`StaticsError::NotConverged`].
+//! [`StaticsError::NotConverged`]. A [`Held`] set of DOFs stays at its start value: their
+//! residual is the force that holds them, and the solve balances the others.
 //!
 //! SOURCE: Hertz stiffness, docs/models.md §3.1 via [`crate::contact::hertz`]; rail crown
 //! R300, docs/parameters.md §2.1/§5.
@@ -247,20 +248,24 @@ fn residual(
 pub fn solve_static<F>(
     ws: &mut StaticsWorkspace,
     q0: [f64; WAGON_DOF],
-    mut residual: F,
+    held: &Held,
+    residual: F,
     weight_n: f64,
 ) -> Result<([f64; WAGON_DOF], f64), StaticsError>
 where
     F: FnMut(&[f64; WAGON_DOF]) -> [f64; WAGON_DOF],
 {
     let tolerance = RESIDUAL_TOLERANCE * weight_n;
+    // NOTE: a held DOF's residual is the force that holds it: it is not the solve's to
+    // balance, so it is taken out before every use.
+    let mut residual = free_part(held, residual);
     let mut q = q0;
     let mut factored = false;
     for _ in 0..NEWTON_ITERATIONS {
         let r = residual(&q);
         let (size, _) = largest(&r);
         if !factored || size.is_nan() || size > tolerance {
-            tangent(ws, &q, &mut residual)?;
+            tangent(ws, &q, held, &mut residual)?;
             factored = true;
         }
         let mut dq = lu_solve(&ws.matrix, &ws.pivots, r);
@@ -289,12 +294,21 @@ where
 fn tangent<F>(
     ws: &mut StaticsWorkspace,
     q: &[f64; WAGON_DOF],
+    held: &Held,
     residual: &mut F,
 ) -> Result<(), StaticsError>
 where
     F: FnMut(&[f64; WAGON_DOF]) -> [f64; WAGON_DOF],
 {
     for j in 0..WAGON_DOF {
+        if held.0[j] {
+            // NOTE: the held DOF's row is zero (its residual is taken out) and so is its
+            // column: set to the identity, it keeps the DOF where it is.
+            for (i, row) in ws.matrix.iter_mut().enumerate() {
+                row[j] = if i == j { 1.0 } else { 0.0 };
+            }
+            continue;
+        }
         let mut plus = *q;
         plus[j] += JACOBIAN_STEP;
         let mut minus = *q;
@@ -314,6 +328,52 @@ where
         row[i] += eps;
     }
     lu_factor(&mut ws.matrix, &mut ws.pivots)
+}
+
+/// Which DOFs [`solve_static`] holds at their start value: their residual is the force
+/// that holds them, and the solve balances every other DOF.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Held(pub [bool; WAGON_DOF]);
+
+impl Held {
+    /// Nothing held: the full equilibrium.
+    pub const NONE: Self = Self([false; WAGON_DOF]);
+
+    /// The wheelsets' guidance: each wheelset's longitudinal and lateral translation and
+    /// each wheel's yaw. These are the directions a rolling wheelset finds by its creep
+    /// forces; the rest of the wagon hangs on them through its suspension.
+    pub fn wheelset_guidance() -> Self {
+        let mut held = [false; WAGON_DOF];
+        for w in dof::WheelsetId::ALL {
+            held[dof::wheelset(w, dof::Translation::X).get()] = true;
+            held[dof::wheelset(w, dof::Translation::Y).get()] = true;
+            for side in dof::Side::BOTH {
+                held[dof::wheel(w.wheel(side), dof::WheelRotation::Yaw).get()] = true;
+            }
+        }
+        Self(held)
+    }
+
+    /// `r` with the held components set to zero.
+    pub fn free(&self, mut r: [f64; WAGON_DOF]) -> [f64; WAGON_DOF] {
+        for (x, &h) in r.iter_mut().zip(self.0.iter()) {
+            if h {
+                *x = 0.0;
+            }
+        }
+        r
+    }
+}
+
+/// `residual` with the held components taken out.
+fn free_part<'a, F>(
+    held: &'a Held,
+    mut residual: F,
+) -> impl FnMut(&[f64; WAGON_DOF]) -> [f64; WAGON_DOF] + 'a
+where
+    F: FnMut(&[f64; WAGON_DOF]) -> [f64; WAGON_DOF] + 'a,
+{
+    move |q| held.free(residual(q))
 }
 
 /// The largest magnitude in `x` and its index; a NaN counts as the largest.
@@ -353,6 +413,7 @@ pub fn static_equilibrium_in(
     let (q, worst) = solve_static(
         ws,
         [0.0; WAGON_DOF],
+        &Held::NONE,
         |q| residual(p, k_c, &gravity, q).0,
         weight,
     )?;
@@ -591,6 +652,7 @@ mod tests {
         let (q, worst) = solve_static(
             &mut ws,
             [0.0; WAGON_DOF],
+            &Held::NONE,
             hertz_residual,
             p.total_weight_n(),
         )
@@ -603,6 +665,51 @@ mod tests {
             + q[dof::wheel_roll(WheelId::ALL[0]).get()] * lever[1];
         let approach = hertz.approach_m(p.total_weight_n() / 8.0);
         assert!(rel(-drop_m, approach) < 1e-6, "{drop_m} vs {approach}");
+    }
+
+    #[test]
+    fn held_dofs_stay_put_and_carry_what_nothing_else_balances() {
+        // A lateral force on wheelset 1 with linear vertical contact springs: nothing on
+        // the wagon resists it (no lateral contact stiffness), so the free solve fails, and
+        // holding the wheelsets' guidance balances everything else. The held DOFs stay at
+        // their start, and their holding forces carry the applied force: the wagon's
+        // lateral balance, ΣF_y = 0.
+        let p = WagonParams::loaded();
+        let k_c = static_contact(&p)
+            .unwrap()
+            .stiffness_n_per_m(p.total_weight_n() / 8.0);
+        let gravity = body_loads(&p, &BodyFrames::straight(&p.geometry, 0.0));
+        let push_n = 5_000.0;
+        let lateral = dof::wheelset(dof::WheelsetId::ALL[0], dof::Translation::Y).get();
+        let pushed = |q: &[f64; WAGON_DOF]| {
+            let mut r = residual(&p, k_c, &gravity, q).0;
+            r[lateral] += push_n;
+            r
+        };
+        let weight = p.total_weight_n();
+        let mut ws = StaticsWorkspace::new();
+        let free = solve_static(&mut ws, [0.0; WAGON_DOF], &Held::NONE, pushed, weight);
+        assert!(
+            matches!(free, Err(StaticsError::NotConverged { .. })),
+            "{free:?}"
+        );
+        let held = Held::wheelset_guidance();
+        let (q, worst) = solve_static(&mut ws, [0.0; WAGON_DOF], &held, pushed, weight).unwrap();
+        assert!(worst <= RESIDUAL_TOLERANCE * weight);
+        let r = pushed(&q);
+        let mut holding_y = 0.0;
+        for k in 0..WAGON_DOF {
+            if held.0[k] {
+                assert_eq!(q[k], 0.0, "{}", dof::DofIndex::new(k).unwrap().name());
+            } else {
+                assert!(libm::fabs(r[k]) <= RESIDUAL_TOLERANCE * weight);
+            }
+        }
+        for w in dof::WheelsetId::ALL {
+            holding_y += r[dof::wheelset(w, dof::Translation::Y).get()];
+        }
+        // The held residual is the force the hold must supply: it sums to the push.
+        assert!(rel(holding_y, push_n) < 1e-6, "{holding_y} vs {push_n}");
     }
 
     #[test]

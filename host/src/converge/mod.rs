@@ -543,6 +543,7 @@ mod tests {
                 steps: 1,
                 state_hash: String::new(),
                 analysis_hz: 2000.0,
+                start: Default::default(),
                 wheels: vec![wheel(1, f, slip)],
             }),
             track: None,

@@ -4,7 +4,7 @@
 
 use railslip_core::contact::table::ContactTable;
 use railslip_core::sim::{
-    Command, ConfigError, SimParams, Simulation, SnapshotError, StepError, StepOutput,
+    Command, ConfigError, SimParams, Simulation, SnapshotError, StaticStart, StepError, StepOutput,
 };
 
 /// Mode counts per rail field the host builds (each is one monomorphised [`Simulation`]).
@@ -34,6 +34,9 @@ pub trait Plant: Send {
     /// The FNV-1a hash of the full state.
     fn state_hash(&self) -> u64;
     /// Static wheel loads, N (the divisor of the creep force factor).
+    /// How the run starts: from the full static equilibrium or with the wheelsets'
+    /// guidance released.
+    fn static_start(&self) -> StaticStart;
     fn static_wheel_loads_n(&self) -> &[f64; 8];
     /// The parameters at construction.
     fn params(&self) -> &SimParams;
@@ -74,6 +77,9 @@ impl<const M: usize, const S: usize> Plant for Simulation<M, S> {
     }
     fn state_hash(&self) -> u64 {
         Simulation::state_hash(self)
+    }
+    fn static_start(&self) -> StaticStart {
+        Simulation::static_start(self)
     }
     fn static_wheel_loads_n(&self) -> &[f64; 8] {
         Simulation::static_wheel_loads_n(self)

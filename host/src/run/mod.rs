@@ -16,7 +16,7 @@ use railslip_core::sim::WHEELS;
 
 pub use self::record::Record;
 use self::stations::{CurveStations, end_station_m, left_is_high, rail_of, wheelset_offsets_m};
-pub use self::summary::Summary;
+pub use self::summary::{StartSummary, Summary};
 use self::wheel_stats::WheelStats;
 use crate::plant::Plant;
 use crate::scenario::{Scenario, ScenarioError};
@@ -299,6 +299,7 @@ pub fn simulate(
         steps: out.step,
         state_hash: format!("{:016x}", plant.state_hash()),
         analysis_hz,
+        start: StartSummary::of(plant.static_start()),
         wheels,
     };
     Ok(RunResult {

@@ -1,0 +1,117 @@
+//! A different profile on each rail: the measured worn wheel on the measured high and low
+//! rails of the CONTACT testbank. The pair's rolling radii differ by 0.38 mm at the
+//! centred pose and stay apart across the tread, so a rolling wheelset has no static
+//! equilibrium near the centre: the run starts balanced with the wheelsets' guidance held
+//! and releases it at the first step (`StaticStart::Released`). These tests hold that
+//! start to what it promises:
+//! - the start is reported, with its holding force, and a symmetric pair still starts from
+//!   the full equilibrium;
+//! - the release transient is over before the curve: the arc's results do not depend on
+//!   how long the wagon ran on the lead-in.
+
+use std::path::PathBuf;
+
+use railslip_tests::railslip_json;
+
+const PAIR: &str = "wheel_profile = \"measured-worn\"\n\
+                    rail_profile_high = \"measured-high\"\n\
+                    rail_profile_low = \"measured-low\"\n";
+
+/// Sleeper spacing of the paper's track (m).
+const BAY_M: f64 = 0.685;
+
+/// Extra lead-in of the second run: 73 bays (50.005 m), a whole number of bays so the
+/// sleepers sit at the same places relative to the curve.
+const EXTRA_BAYS: f64 = 73.0;
+
+/// Criterion, fixed before the runs were compared: with the lead-in longer by 73 bays,
+/// every wheel's verdict is the same and each contact point's mean normal force over the
+/// arc body agrees within 2 % of the mean static wheel load (130 kN), the tolerance the
+/// convergence study uses for forces.
+const MEAN_LOAD_TOLERANCE_N: f64 = 0.02 * 130e3;
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!(
+        "railslip-profile-pair-{}-{name}",
+        std::process::id()
+    ));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// `railslip run` of paper-240m with the measured pair and `lead_in_m`, its summary.
+fn run_pair(name: &str, lead_in_m: f64) -> serde_json::Value {
+    let dir = scratch(name);
+    let file = dir.join("pair.toml");
+    let text = format!("name = \"{name}\"\n{PAIR}lead_in_m = {lead_in_m}\n");
+    std::fs::write(&file, text).unwrap();
+    let out = dir.join("out");
+    railslip_json(&[
+        "run",
+        file.to_str().unwrap(),
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ])
+}
+
+#[test]
+fn a_symmetric_pair_starts_from_the_full_equilibrium() {
+    let dir = scratch("symmetric");
+    let s = railslip_json(&[
+        "run",
+        "paper-240m",
+        "--steps",
+        "10",
+        "--quiet",
+        "--out",
+        dir.join("out").to_str().unwrap(),
+    ]);
+    assert_eq!(s["start"]["kind"], "equilibrium", "{}", s["start"]);
+    assert!(s["start"]["held_force_n"].is_null());
+}
+
+#[test]
+fn the_measured_pair_runs_released_and_forgets_its_start_by_the_curve() {
+    let short = run_pair("lead-50", 50.0);
+    let long = run_pair("lead-100", 50.0 + EXTRA_BAYS * BAY_M);
+    for s in [&short, &long] {
+        assert_eq!(s["start"]["kind"], "released", "{}", s["start"]);
+        let f = s["start"]["held_force_n"].as_f64().unwrap();
+        // A holding force, and one the wheelsets' creep can take up: below μ·W/8.
+        assert!(f > 0.0 && f < 0.3 * 130e3, "held {f} N");
+        assert!(
+            s["start"]["held_dof"]
+                .as_str()
+                .unwrap()
+                .starts_with("wheel")
+        );
+    }
+    let (a, b) = (
+        short["wheels"].as_array().unwrap(),
+        long["wheels"].as_array().unwrap(),
+    );
+    assert_eq!(a.len(), 8);
+    for (wa, wb) in a.iter().zip(b) {
+        let who = format!("wheelset {} {}", wa["wheelset"], wa["side"]);
+        assert_eq!(wa["verdict"], wb["verdict"], "{who}");
+        for (pa, pb) in wa["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(wb["points"].as_array().unwrap())
+        {
+            assert_eq!(pa["kind"], pb["kind"]);
+            let (na, nb) = (
+                pa["mean_arc_normal_n"].as_f64().unwrap(),
+                pb["mean_arc_normal_n"].as_f64().unwrap(),
+            );
+            assert!(
+                (na - nb).abs() <= MEAN_LOAD_TOLERANCE_N,
+                "{who} {}: mean normal {na:.0} N vs {nb:.0} N",
+                pa["kind"]
+            );
+        }
+    }
+}
