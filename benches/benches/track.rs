@@ -32,10 +32,11 @@
 //! convergence study would): there the support term is O(n_m²) and the exponent tends to 2.
 //! It is printed, not gated.
 
+use railslip_core::Side;
 use std::hint::black_box;
 use std::time::Instant;
 
-use railslip_core::track::{ModalTrack, Rail, RailLoad, TrackParams};
+use railslip_core::track::{ModalTrack, RailLoad, TrackParams};
 
 /// Contact offsets behind the leading contact, m: two bogies of a short wagon.
 const OFFSETS_M: [f64; 4] = [0.0, 1.7, 4.2, 5.9];
@@ -106,7 +107,7 @@ impl<const MODES: usize, const SUPPORTS: usize> Case<MODES, SUPPORTS> {
         };
         let track = &mut self.track;
         track.predict();
-        for rail in Rail::ALL {
+        for rail in Side::BOTH {
             for off in OFFSETS_M {
                 if let Ok(shapes) = track.point_shapes(self.lead_m - off) {
                     black_box(track.rail_point_at(rail, &shapes));

@@ -1,6 +1,7 @@
 //! The coupled simulation: static equilibrium, rest on straight
 //! track, the paper's 240 m curve run end to end, determinism, and configuration errors.
 
+use railslip_core::Side;
 use railslip_core::contact::stick_slip::Adhesion;
 use railslip_core::contact::table::ContactTable;
 use railslip_core::sim::{ConfigError, PaperSim, SimParams};
@@ -73,8 +74,8 @@ fn paper_curve_loads_the_high_rail_and_attacks_it() {
     let yaw_dofs = |w: usize| {
         let ws = WheelsetId::ALL[w];
         [
-            dof::wheel_yaw(ws.wheel(dof::Side::Left)).get(),
-            dof::wheel_yaw(ws.wheel(dof::Side::Right)).get(),
+            dof::wheel_yaw(ws.wheel(Side::Left)).get(),
+            dof::wheel_yaw(ws.wheel(Side::Right)).get(),
         ]
     };
     let (mut q_low, mut q_high, mut y_low, mut y_high, mut n) = (0.0, 0.0, 0.0, 0.0, 0.0);

@@ -6,9 +6,10 @@
 use railslip::track_analysis::{
     self as ta, Coefficient, Direction, Position, TrackModel, build_model,
 };
+use railslip_core::Side;
 use railslip_core::track::timoshenko::{Plane, pinned_pinned_closed_form_hz};
 use railslip_core::track::{
-    Field, ModalTrack, ModalVector, PointLoad, Rail, RailLoad, RailSection, TrackParams,
+    Field, ModalTrack, ModalVector, PointLoad, RailLoad, RailSection, TrackParams,
 };
 use railslip_tests::{railslip_json, railslip_rejects};
 
@@ -455,7 +456,7 @@ proptest::proptest! {
                     32 * fields.len(),
                     fields
                         .iter()
-                        .flat_map(|&f| v.field(Rail::Left, f).iter().copied()),
+                        .flat_map(|&f| v.field(Side::Left, f).iter().copied()),
                 )
             };
             let xv = pack(&x);
@@ -491,7 +492,7 @@ fn time_stepping_settles_to_the_host_static_solution() {
         track.reset();
         let xi = at.window_coordinate_m(&m);
         let load = [PointLoad {
-            rail: Rail::Right,
+            rail: Side::Right,
             x_m: xi,
             load: RailLoad {
                 lateral_n: 30e3,
@@ -502,7 +503,7 @@ fn time_stepping_settles_to_the_host_static_solution() {
         for _ in 0..6000 {
             track.step(&load).unwrap();
         }
-        let p = track.rail_point(Rail::Right, xi).unwrap();
+        let p = track.rail_point(Side::Right, xi).unwrap();
         let w = ta::static_deflection(&m, Direction::Vertical, xi, 100e3).unwrap();
         let v = ta::static_deflection(&m, Direction::Lateral, xi, 30e3).unwrap();
         assert!(
@@ -541,7 +542,7 @@ fn a_window_jump_under_a_moving_load_keeps_the_contact_deflection() {
         // Ramp the load in over 20 ms; both tracks see the same history.
         let ramp = (i as f64 / 200.0).min(1.0);
         let load = [PointLoad {
-            rail: Rail::Left,
+            rail: Side::Left,
             x_m: x,
             load: RailLoad {
                 lateral_n: ramp * 20e3,
@@ -552,16 +553,16 @@ fn a_window_jump_under_a_moving_load_keeps_the_contact_deflection() {
         small.step(&load).unwrap();
         large.step(&load).unwrap();
         x += speed * h;
-        let before = small.rail_point(Rail::Left, x).unwrap();
+        let before = small.rail_point(Side::Left, x).unwrap();
         if small.shift_window_if_due(x) {
             jumps += 1;
-            let after = small.rail_point(Rail::Left, x).unwrap();
+            let after = small.rail_point(Side::Left, x).unwrap();
             assert!(rel(after.vertical_m, before.vertical_m) < 0.01);
             assert!(rel(after.head_lateral_m, before.head_lateral_m) < 0.01);
         }
         let (ps, pl) = (
-            small.rail_point(Rail::Left, x).unwrap(),
-            large.rail_point(Rail::Left, x).unwrap(),
+            small.rail_point(Side::Left, x).unwrap(),
+            large.rail_point(Side::Left, x).unwrap(),
         );
         worst_w = worst_w.max((ps.vertical_m - pl.vertical_m).abs() / static_w);
         worst_v = worst_v.max((ps.head_lateral_m - pl.head_lateral_m).abs() / static_v);

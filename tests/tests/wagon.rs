@@ -3,7 +3,7 @@
 //! outside (frames on the paper's curve, body loads, parameter validation).
 
 use railslip_core::alignment::{Alignment, CurveParams};
-use railslip_core::params::WagonParams;
+use railslip_core::wagon::WagonParams;
 use railslip_core::wagon::body_loads::body_loads;
 use railslip_core::wagon::dof::{self, Axis, BolsterId};
 use railslip_core::wagon::frames::{FrameOffsets, wagon_frames};

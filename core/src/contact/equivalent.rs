@@ -97,7 +97,7 @@ pub fn update_wheel(
     let [x, y, z] = r;
     let resultant = CreepForces {
         fx_n: x,
-        fy_n: libm::sqrt(y * y + z * z),
+        fy_n: crate::numerics::norm2(y, z),
         mz_n_m: 0.0,
     };
     state.update(law, resultant, normal_n, slip_mps)

@@ -461,6 +461,22 @@ impl HertzContact {
     }
 }
 
+/// The normal load `N = (δ/G)^{3/2}` in N and the ellipse's scale `N^{1/3} = (δ/G)^{1/2}`
+/// for the approach `approach_m` (m, compression positive) and the approach constant
+/// `approach_m_per_n23` (G, m/N^{2/3}); `(0, 0)` unless `δ > 0` (Johnson 1985, §4.2).
+///
+/// The semi-axes grow as N^{1/3}: the square root taken for N gives it, so no cube root.
+#[inline]
+pub fn normal_load(approach_m: f64, approach_m_per_n23: f64) -> (f64, f64) {
+    if approach_m > 0.0 {
+        let x = approach_m / approach_m_per_n23;
+        let root = libm::sqrt(x);
+        (x * root, root)
+    } else {
+        (0.0, 0.0)
+    }
+}
+
 #[cfg(test)]
 #[allow(
     clippy::excessive_precision,

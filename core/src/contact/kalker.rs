@@ -201,10 +201,7 @@ impl CreepForces {
 
     /// The resultant tangential force |F| = √(Fx² + Fy²), N (the moment is not included).
     pub fn tangential_n(&self) -> f64 {
-        // NOTE: √(x² + y²), not `hypot`: contact forces are far from overflow and underflow,
-        // and libm's scaled `hypot` cost 4.5 % of the whole step (saturation and stick–slip
-        // call this for every contact point).
-        libm::sqrt(self.fx_n * self.fx_n + self.fy_n * self.fy_n)
+        crate::numerics::norm2(self.fx_n, self.fy_n)
     }
 
     /// All three components multiplied by `factor` (dimensionless).

@@ -17,8 +17,11 @@ pub mod equivalent;
 pub mod hertz;
 pub mod kalker;
 mod kalker_table;
+pub mod node_laws;
+pub mod output;
 pub mod saturation;
 pub mod stick_slip;
 pub mod table;
 #[cfg(feature = "serde")]
 mod table_serde;
+pub mod wheel;

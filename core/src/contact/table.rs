@@ -79,8 +79,9 @@
 //! A pure 1:20 cone on a rail crown of radius 0.3 m, with no flange contact in range:
 //!
 //! ```
+//! use railslip_core::Side;
 //! use railslip_core::contact::table::{
-//!     ContactGeometry, ContactPoint, ContactTable, LEN, ShiftGrid, Side, WheelsetPose,
+//!     ContactGeometry, ContactPoint, ContactTable, LEN, ShiftGrid, WheelsetPose,
 //! };
 //!
 //! let grid = ShiftGrid::DEFAULT;
@@ -105,6 +106,7 @@
 //! # Ok::<(), railslip_core::contact::table::TableError>(())
 //! ```
 
+use crate::Side;
 use core::fmt;
 
 use crate::Short;
@@ -137,35 +139,11 @@ pub const FLANGE_ANGLE_RAD: f64 = core::f64::consts::FRAC_PI_6;
 /// The largest grid step [`ContactTable::new`] accepts: 1 mm, i.e. a range of ±80 mm.
 pub const MAX_STEP_M: f64 = 1.0e-3;
 
-/// Which wheel of the wheelset: left or right in the direction of travel.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub enum Side {
-    /// The wheel on the +y side of the track.
-    Left,
-    /// The wheel on the -y side of the track.
-    Right,
-}
-
-impl Side {
-    /// Both sides, left first.
-    pub const BOTH: [Side; 2] = [Side::Left, Side::Right];
-
-    /// `"left"` or `"right"`.
-    pub const fn name(self) -> &'static str {
-        match self {
-            Side::Left => "left",
-            Side::Right => "right",
-        }
-    }
-}
-
-impl fmt::Display for Side {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
+/// The tread point's slot in the per-point arrays of a wheel (its outputs, laws and friction
+/// states).
+pub const TREAD: usize = 0;
+/// The flange (second) point's slot in the per-point arrays of a wheel.
+pub const FLANGE: usize = 1;
 
 /// The shift grid: [`LEN`] nodes, `step_m` apart, centred on zero shift.
 ///

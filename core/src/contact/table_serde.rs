@@ -8,13 +8,14 @@
 //! through [`Serialize`], and firmware without the host's table builder embeds a table as
 //! postcard bytes and reads it back with [`Deserialize`].
 
+use crate::Side;
 use core::fmt;
 
 use serde::de::{Error, SeqAccess, Visitor};
 use serde::ser::SerializeTuple;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-use super::table::{ContactGeometry, ContactTable, LEN, ShiftGrid, Side, WheelsetPose};
+use super::table::{ContactGeometry, ContactTable, LEN, ShiftGrid, WheelsetPose};
 
 /// Elements of the tuple: the grid, two wheels' nodes and the poses.
 const ELEMENTS: usize = 1 + 3 * LEN;

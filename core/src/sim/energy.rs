@@ -34,7 +34,8 @@
 //! `r₀` (0.15 % of a free vibration's energy in the test, the same at every h).
 
 use super::Simulation;
-use super::step::{Predicted, SIDES};
+use super::step::Predicted;
+use crate::Side;
 use crate::wagon::assembly::element_energy_j;
 use crate::wagon::body_loads::{body_loads, mass_diagonal};
 use crate::wagon::dof::{WAGON_DOF, WheelsetId};
@@ -118,14 +119,14 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
             };
             let cond = self.running_conditions(station.curvature_per_m);
             let flexibility = self.track.point_flexibility_per_kg(&shapes);
-            for (side, rail, dside) in SIDES {
-                let i = w.wheel(dside).index();
+            for side in Side::BOTH {
+                let i = w.wheel(side).index();
                 let (mut friction, mut lateral_prev) =
                     (self.state.friction[i], self.state.lateral_prev_n[i]);
                 let f = self.wheel_contact(
                     &current,
                     w,
-                    (side, rail, dside),
+                    side,
                     &shapes,
                     (&cond, flexibility),
                     (&mut friction, &mut lateral_prev),

@@ -21,13 +21,15 @@ use super::Simulation;
 use super::error::ConfigError;
 use super::output::WHEELS;
 use super::params::SimParams;
-use super::step::{Predicted, SIDES, add_wheel_forces};
-use super::wheel_contact::{self, ContactConditions, RailMotion, StaticContact};
+use super::step::{Predicted, add_wheel_forces};
 use crate::ParamError;
+use crate::Side;
 use crate::ValidRange;
 use crate::contact::stick_slip::StickSlipState;
-use crate::contact::table::{CENTRE, Side};
-use crate::track::{ModalTrack, ModalVector, Rail, RailLoad};
+use crate::contact::table::CENTRE;
+use crate::contact::wheel::{ContactConditions, RailMotion, StaticContact, WheelForces};
+use crate::numerics::cg;
+use crate::track::{ModalTrack, ModalVector, RailLoad};
 use crate::wagon::assembly::{ElementState, element_forces};
 use crate::wagon::body_loads::{body_loads, gyroscopic_loads};
 use crate::wagon::dof::{self, DofIndex, Translation, WAGON_DOF, WheelsetId};
@@ -140,14 +142,13 @@ fn anchor_to_deflected_rails<const MODES: usize, const SUPPORTS: usize>(
         let Ok(shapes) = sim.track.point_shapes(xs[w.index()]) else {
             continue;
         };
-        for (side, rail, dside) in SIDES {
-            let i = w.wheel(dside);
+        for side in Side::BOTH {
+            let i = w.wheel(side);
             let rail_motion =
-                RailMotion::from_track(&sim.track.rail_contact_at(rail, &shapes), [0.0; 2]);
+                RailMotion::from_track(&sim.track.rail_contact_at(side, &shapes), [0.0; 2]);
             let y = q[dof::wheelset(w, Translation::Y).get()];
             let geometry = sim.table.at_clamped(side, y);
-            let sigma = if side == Side::Left { 1.0 } else { -1.0 };
-            let offset_m = geometry.rigid().map_or(0.0, |p| sigma * p.rail_y_m);
+            let offset_m = geometry.rigid().map_or(0.0, |p| side.sign() * p.rail_y_m);
             let s = &mut sim.statics[i.index()];
             s.wheel_roll_rad = q[dof::wheel_roll(i).get()];
             s.rail_lateral_m = rail_motion.head_lateral_m;
@@ -186,7 +187,7 @@ fn reference_contacts<const MODES: usize, const SUPPORTS: usize>(
 }
 
 /// How the run starts: from the full static equilibrium, or with the wheelsets' guidance
-/// released (see [`settle`]).
+/// released (`settle`, in this module).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -241,7 +242,7 @@ fn sim_contact_x<const MODES: usize, const SUPPORTS: usize>(
     start_frames(sim).bodies.wheelsets.map(|w| w.s_m)
 }
 
-type RailLoads = [(Rail, RailLoad); WHEELS];
+type RailLoads = [(Side, RailLoad); WHEELS];
 
 /// The static residual R(q) of the wagon (elements + gravity + centrifugal + contacts,
 /// velocities zero, rolling at the running speed) and each wheel's rail load.
@@ -267,8 +268,8 @@ fn residual<const MODES: usize, const SUPPORTS: usize>(
     // dropped here; the first step settles it, at a cost far below the output's noise.
     for w in WheelsetId::ALL {
         let (l, rr) = (
-            dof::wheel_spin(w.wheel(dof::Side::Left)).get(),
-            dof::wheel_spin(w.wheel(dof::Side::Right)).get(),
+            dof::wheel_spin(w.wheel(Side::Left)).get(),
+            dof::wheel_spin(w.wheel(Side::Right)).get(),
         );
         let common = 0.5 * (r[l] + r[rr]);
         r[l] -= common;
@@ -283,14 +284,10 @@ fn evaluate_contacts<const MODES: usize, const SUPPORTS: usize>(
     q: &[f64; WAGON_DOF],
     friction: &mut [[StickSlipState; 2]; WHEELS],
     lateral_prev: &mut [[f64; 2]; WHEELS],
-) -> (
-    [f64; WAGON_DOF],
-    RailLoads,
-    [wheel_contact::WheelForces; WHEELS],
-) {
+) -> ([f64; WAGON_DOF], RailLoads, [WheelForces; WHEELS]) {
     let mut forces = [0.0; WAGON_DOF];
-    let mut loads = [(Rail::Left, RailLoad::vertical(0.0)); WHEELS];
-    let mut out = [wheel_contact::WheelForces::default(); WHEELS];
+    let mut loads = [(Side::Left, RailLoad::vertical(0.0)); WHEELS];
+    let mut out = [WheelForces::default(); WHEELS];
     let at_rest = Predicted {
         q: *q,
         v: [0.0; WAGON_DOF],
@@ -307,19 +304,19 @@ fn evaluate_contacts<const MODES: usize, const SUPPORTS: usize>(
             roll_shift_radius_m: 0.0,
             ..sim.running_conditions(track_state.curvature_per_m)
         };
-        for wheel in SIDES {
-            let i = w.wheel(wheel.2).index();
+        for side in Side::BOTH {
+            let i = w.wheel(side).index();
             // NOTE: rigid-rail flexibility: the statics has no step to be implicit over.
             let f = sim.wheel_contact(
                 &at_rest,
                 w,
-                wheel,
+                side,
                 &shapes,
                 (&cond, [0.0; 2]),
                 (&mut friction[i], &mut lateral_prev[i]),
             );
-            add_wheel_forces(w.wheel(wheel.2), &f, &mut forces);
-            loads[i] = (wheel.1, f.rail_load);
+            add_wheel_forces(w.wheel(side), &f, &mut forces);
+            loads[i] = (side, f.rail_load);
             out[i] = f;
         }
     }
@@ -343,31 +340,17 @@ fn solve_track_statics<const MODES: usize, const SUPPORTS: usize>(
     }
     let f = *probe.load();
     let diag = stiffness_diagonal(track);
-    let mut x = ModalVector::<MODES>::ZERO;
-    let mut r = f;
-    let mut z = hadamard_div(&r, &diag);
-    let mut p = z;
-    let mut rz = dot(&r, &z);
-    let f_norm = libm::sqrt(dot(&f, &f));
-    let mut kp = ModalVector::<MODES>::ZERO;
-    for _ in 0..CG_MAX_ITERATIONS {
-        // NOTE: stops on a NaN too, rather than iterating on garbage.
-        let residual = libm::sqrt(dot(&r, &r));
-        if residual <= CG_TOLERANCE * f_norm || residual.is_nan() {
-            break;
-        }
-        track.apply_stiffness(&p, &mut kp);
-        let alpha = rz / dot(&p, &kp);
-        axpy(&mut x, alpha, &p);
-        axpy(&mut r, -alpha, &kp);
-        z = hadamard_div(&r, &diag);
-        let rz_next = dot(&r, &z);
-        let beta = rz_next / rz;
-        rz = rz_next;
-        for (pi, zi) in flat_mut(&mut p).zip(flat(&z)) {
-            *pi = zi + beta * *pi;
-        }
-    }
+    let settings = cg::Settings {
+        max_iterations: CG_MAX_ITERATIONS,
+        tolerance: CG_TOLERANCE,
+    };
+    let x = cg::solve(
+        |p, kp| track.apply_stiffness(p, kp),
+        &f,
+        &diag,
+        ModalVector::ZERO,
+        &settings,
+    );
     let st = track.state_mut();
     st.displacement = x;
     st.velocity = ModalVector::ZERO;
@@ -392,32 +375,6 @@ fn stiffness_diagonal<const MODES: usize, const SUPPORTS: usize>(
         }
     }
     diag
-}
-
-fn flat<const M: usize>(v: &ModalVector<M>) -> impl Iterator<Item = f64> + '_ {
-    v.values.iter().flatten().flatten().copied()
-}
-
-fn flat_mut<const M: usize>(v: &mut ModalVector<M>) -> impl Iterator<Item = &mut f64> {
-    v.values.iter_mut().flatten().flatten()
-}
-
-fn dot<const M: usize>(a: &ModalVector<M>, b: &ModalVector<M>) -> f64 {
-    flat(a).zip(flat(b)).map(|(x, y)| x * y).sum()
-}
-
-fn axpy<const M: usize>(y: &mut ModalVector<M>, alpha: f64, x: &ModalVector<M>) {
-    for (yi, xi) in flat_mut(y).zip(flat(x)) {
-        *yi += alpha * xi;
-    }
-}
-
-fn hadamard_div<const M: usize>(a: &ModalVector<M>, d: &ModalVector<M>) -> ModalVector<M> {
-    let mut out = *a;
-    for (o, di) in flat_mut(&mut out).zip(flat(d)) {
-        *o /= di;
-    }
-    out
 }
 
 #[cfg(test)]

@@ -6,7 +6,7 @@
 //! 1. **predict**: Newmark predictors for the wagon (ũ = u + h v + h²/4 a, ṽ = v + h/2 a)
 //!    and the track;
 //! 2. **contact_forces**: at each wheelset's station, the rail's predicted motion, then
-//!    each wheel's contact (`wheel_contact.rs`): geometry from the table at the wheel's
+//!    each wheel's contact (`crate::contact::wheel`): geometry from the table at the wheel's
 //!    shift relative to its deflected rail head, Hertz normal force, creepages with the
 //!    rail's velocities, Kalker linear forces, the stick–slip law; the reactions go to the
 //!    rails as loads;
@@ -42,13 +42,12 @@
 //!
 //! `new()` starts the run from the static equilibrium on the straight lead-in at the
 //! running speed: the wagon's displacements solve element + gravity + contact forces = 0
-//! (modified Newton, fixed count, `crate::wagon::statics::solve_static`) with the rails
-//! at their static deflection under the resulting wheel loads (conjugate gradients,
-//! `equilibrium.rs`), alternated a fixed number of times. So t = 0 carries no start-up
-//! transient.
+//! (modified Newton, fixed count, `crate::wagon::statics::solve_static` on
+//! `crate::numerics::newton`) with the rails at their static deflection under the
+//! resulting wheel loads (conjugate gradients, `crate::numerics::cg`, in `equilibrium.rs`),
+//! alternated a fixed number of times. So t = 0 carries no start-up transient.
 
 mod command;
-mod contact_laws;
 mod energy;
 mod equilibrium;
 mod error;
@@ -61,10 +60,8 @@ mod stability;
 mod state;
 pub mod state_vector;
 mod step;
-mod wheel_contact;
 
 pub use self::command::{COMMAND_SPEED_RANGE_MPS, Command, CommandKind};
-pub use self::contact_laws::{ContactLaws, MIN_LATERAL_RELATIVE_PER_M, PointLaw};
 pub use self::energy::Energy;
 pub use self::equilibrium::StaticStart;
 pub use self::error::{ConfigError, Divergence, StepError};
@@ -76,11 +73,13 @@ pub use self::snapshot::SnapshotError;
 pub use self::stability::{ExplicitTerm, RATIO_LIMIT, TermRatio};
 pub use self::state::State;
 pub use self::step::MAX_PENETRATION_M;
-pub use self::wheel_contact::{ContactConditions, StaticContact};
 
+use crate::Side;
 use crate::alignment::Alignment;
+use crate::contact::node_laws::ContactLaws;
 use crate::contact::stick_slip::StickSlipState;
-use crate::contact::table::{ContactTable, Side};
+use crate::contact::table::ContactTable;
+use crate::contact::wheel::{ContactConditions, StaticContact};
 use crate::track::{ModalTrack, TrackState};
 use crate::wagon::assembly::ElementState;
 use crate::wagon::body_loads::mass_diagonal;

@@ -7,8 +7,8 @@ use crate::alignment::CurveParams;
 use crate::contact::equivalent::SaturationRule;
 use crate::contact::hertz::Elastic;
 use crate::contact::stick_slip::FrictionLaw;
-use crate::params::WagonParams;
 use crate::track::TrackParams;
+use crate::wagon::WagonParams;
 
 /// The production time step, s: 1e-4 (docs/models.md §6, "about 1e-4 s implicit"). The
 /// stiffest explicitly treated element (the Hertz contact against the rail's modal mass)

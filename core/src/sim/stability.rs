@@ -47,7 +47,8 @@
 //! gives the lowest speed at the given step.
 
 use super::Simulation;
-use super::step::{Predicted, SIDES, add_wheel_forces};
+use super::step::{Predicted, add_wheel_forces};
+use crate::Side;
 use crate::wagon::assembly::element_forces;
 use crate::wagon::dof::{self, DofIndex, Translation, WAGON_DOF, WheelsetId};
 use crate::wagon::frames::{WagonFrames, wagon_frames};
@@ -299,14 +300,14 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
             };
             let cond = self.running_conditions(track_state.curvature_per_m);
             let flexibility = self.track.point_flexibility_per_kg(&shapes);
-            for wheel in SIDES {
-                let i = w.wheel(wheel.2);
+            for side in Side::BOTH {
+                let i = w.wheel(side);
                 let mut friction = self.state.friction[i.index()];
                 let mut lateral_prev = self.state.lateral_prev_n[i.index()];
                 let f = self.wheel_contact(
                     p,
                     w,
-                    wheel,
+                    side,
                     &shapes,
                     (&cond, flexibility),
                     (&mut friction, &mut lateral_prev),
@@ -320,7 +321,7 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
 
 /// The wheelset's translations and its wheels' rotations, as DOF indices.
 fn contact_dofs(w: WheelsetId) -> [usize; CONTACT_DOFS] {
-    let (l, r) = (w.wheel(dof::Side::Left), w.wheel(dof::Side::Right));
+    let (l, r) = (w.wheel(Side::Left), w.wheel(Side::Right));
     [
         dof::wheelset(w, Translation::X).get(),
         dof::wheelset(w, Translation::Y).get(),

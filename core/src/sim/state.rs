@@ -29,7 +29,7 @@ pub struct State {
     /// Each wheel's tread and flange point stick–slip state.
     pub friction: [[StickSlipState; 2]; 8],
     /// Each point's linear lateral creep force of the last step, N: the reference of the
-    /// implicit rail coupling (`wheel_contact.rs`).
+    /// implicit rail coupling (`crate::contact::wheel`).
     pub lateral_prev_n: [[f64; 2]; 8],
     /// The friction law in force (commands change it).
     pub law: FrictionLaw,

@@ -51,7 +51,7 @@ pub struct StateVectorLayout {
     /// Track modal accelerations, m/s² or rad/s².
     pub track_a: core::ops::Range<usize>,
     /// Each contact point's last linear lateral creep force, N (the reference of the
-    /// implicit rail coupling of `wheel_contact.rs`).
+    /// implicit rail coupling of `crate::contact::wheel`).
     pub lateral_prev: core::ops::Range<usize>,
     /// The friction elements' slider positions, m.
     pub sliders: core::ops::Range<usize>,

@@ -3,23 +3,19 @@
 use super::Simulation;
 use super::error::{Divergence, StepError};
 use super::output::{StepOutput, WHEELS};
-use super::wheel_contact::{
-    self, ContactConditions, RailMotion, TableLookup, WheelForces, WheelMotion,
-};
+use crate::Side;
 use crate::contact::kalker::CreepForces;
 use crate::contact::stick_slip::StickSlipState;
-use crate::contact::table::Side;
-use crate::track::Rail;
+use crate::contact::wheel::{
+    self, ContactConditions, RailMotion, TableLookup, WheelForces, WheelInput, WheelMotion,
+};
+use crate::numerics::newmark::{BETA, GAMMA};
+
 use crate::track::modes::PointShapes;
 use crate::wagon::assembly::element_forces;
 use crate::wagon::body_loads::{body_loads, gyroscopic_loads};
 use crate::wagon::dof::{self, Translation, WAGON_DOF, WheelId, WheelsetId};
 use crate::wagon::frames::{WagonFrames, wagon_frames};
-
-/// Newmark average acceleration (docs/models.md §6).
-const BETA: f64 = 0.25;
-/// See [`BETA`].
-const GAMMA: f64 = 0.5;
 
 /// A penetration beyond this is no longer contact but divergence, m. At 3 mm the Hertz
 /// force of a tread contact exceeds 10 MN, two orders above any wheel load.
@@ -30,12 +26,6 @@ pub(super) struct Predicted {
     pub(super) q: [f64; WAGON_DOF],
     pub(super) v: [f64; WAGON_DOF],
 }
-
-/// The two wheels of a wheelset: table side, rail and DOF side.
-pub(super) const SIDES: [(Side, Rail, dof::Side); 2] = [
-    (Side::Left, Rail::Left, dof::Side::Left),
-    (Side::Right, Rail::Right, dof::Side::Right),
-];
 
 impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
     /// Advances the simulation by one step h.
@@ -119,27 +109,27 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
                 self.track
                     .window_coordinate_m(x_m)
                     .map_err(|_| Divergence::OutsideWindow {
-                        wheel: w.wheel(dof::Side::Left),
+                        wheel: w.wheel(Side::Left),
                     })?;
             let shapes = PointShapes::at(xi_m, self.track.window_length_m());
             let cond = self.running_conditions(track_state.curvature_per_m);
             // NOTE: one flexibility per wheelset: both rails have the same modes.
             let flexibility = self.track.point_flexibility_per_kg(&shapes);
-            for (side, rail, dside) in SIDES {
-                let i = w.wheel(dside).index();
+            for side in Side::BOTH {
+                let i = w.wheel(side).index();
                 let (mut friction, mut lateral_prev) =
                     (self.state.friction[i], self.state.lateral_prev_n[i]);
                 out[i] = self.wheel_contact(
                     p,
                     w,
-                    (side, rail, dside),
+                    side,
                     &shapes,
                     (&cond, flexibility),
                     (&mut friction, &mut lateral_prev),
                 );
                 (self.state.friction[i], self.state.lateral_prev_n[i]) = (friction, lateral_prev);
-                add_wheel_forces(w.wheel(dside), &out[i], forces);
-                self.track.add_load_at(rail, &shapes, &out[i].rail_load);
+                add_wheel_forces(w.wheel(side), &out[i], forces);
+                self.track.add_load_at(side, &shapes, &out[i].rail_load);
             }
         }
         Ok(())
@@ -168,28 +158,28 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
         &self,
         p: &Predicted,
         w: WheelsetId,
-        (side, rail, dside): (Side, Rail, dof::Side),
+        side: Side,
         shapes: &PointShapes<MODES>,
         (cond, flexibility): (&ContactConditions, [f64; 2]),
         (friction, lateral_prev): (&mut [StickSlipState; 2], &mut [f64; 2]),
     ) -> WheelForces {
-        let i = w.wheel(dside);
+        let i = w.wheel(side);
         let stat = &self.statics[i.index()];
         let rail_motion =
-            RailMotion::from_track(&self.track.rail_contact_at(rail, shapes), flexibility);
+            RailMotion::from_track(&self.track.rail_contact_at(side, shapes), flexibility);
         let motion = wheel_motion(p, w, i, side);
-        let shift_m = wheel_contact::shift_m(&motion, &rail_motion, stat, cond);
+        let shift_m = wheel::shift_m(&motion, &rail_motion, stat, cond);
         let lookup = TableLookup::at(&self.table, &self.laws, side, shift_m);
-        wheel_contact::evaluate(
-            &lookup,
-            &motion,
-            &rail_motion,
+        let input = WheelInput {
+            lookup: &lookup,
+            wheel: &motion,
+            rail: &rail_motion,
             cond,
             stat,
-            (&self.state.law, self.params.saturation),
-            friction,
-            lateral_prev,
-        )
+            law: &self.state.law,
+            rule: self.params.saturation,
+        };
+        wheel::evaluate(&input, friction, lateral_prev)
     }
 
     /// Stage 3: connection elements, gravity, centrifugal and gyroscopic loads.

@@ -85,8 +85,7 @@ pub use self::moving_window::WindowParams;
 pub use self::params::{SLEEPER_SPACING_RANGE_M, TIME_STEP_RANGE_S, TrackParams};
 pub use self::rail::RailSection;
 pub use self::state::{
-    FIELDS, Field, ModalVector, PointLoad, RAILS, Rail, RailContactPoint, RailLoad, RailPoint,
-    TrackState,
+    FIELDS, Field, ModalVector, PointLoad, RAILS, RailContactPoint, RailLoad, RailPoint, TrackState,
 };
 pub use self::support::{SupportEquivalent, SupportLayer};
 pub use self::timoshenko::{BendingMode, Plane, TorsionMode};

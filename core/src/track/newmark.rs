@@ -68,12 +68,7 @@
 //! energy.
 
 use super::params::TrackParams;
-
-/// Newmark β, dimensionless: ¼, average acceleration.
-pub const BETA: f64 = 0.25;
-
-/// Newmark γ, dimensionless: ½, average acceleration (no numerical damping).
-pub const GAMMA: f64 = 0.5;
+use crate::numerics::newmark::{BETA, GAMMA};
 
 /// The inverse of the symmetric 2 × 2 effective matrix S = diag(m₁, m₂) + (γhα + βh²)K of
 /// one bending mode with stiffness-proportional damping C = α·K (`stiffness_damping_s` = α),

@@ -6,36 +6,14 @@
 //! rail's shear centre.
 
 use super::modes::Series;
+use crate::Side;
+use crate::numerics::cg;
 
 /// Number of rails.
 pub const RAILS: usize = 2;
 
 /// Number of fields per rail: v, w, θy, θz, θx.
 pub const FIELDS: usize = 5;
-
-/// Which rail. The rails are identical and, in a one-layer track, uncoupled.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub enum Rail {
-    /// The left rail (y < 0).
-    Left,
-    /// The right rail (y > 0).
-    Right,
-}
-
-impl Rail {
-    /// Both rails, left first.
-    pub const ALL: [Rail; RAILS] = [Rail::Left, Rail::Right];
-
-    /// Storage index: 0 left, 1 right.
-    pub const fn index(self) -> usize {
-        match self {
-            Rail::Left => 0,
-            Rail::Right => 1,
-        }
-    }
-}
 
 /// One of the five fields of a rail.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -96,6 +74,15 @@ pub struct ModalVector<const MODES: usize> {
     pub values: [[[f64; MODES]; FIELDS]; RAILS],
 }
 
+impl<const MODES: usize> cg::Vector for ModalVector<MODES> {
+    fn as_slice(&self) -> &[f64] {
+        self.values.as_flattened().as_flattened()
+    }
+    fn as_mut_slice(&mut self) -> &mut [f64] {
+        self.values.as_flattened_mut().as_flattened_mut()
+    }
+}
+
 impl<const MODES: usize> ModalVector<MODES> {
     /// All zeros.
     pub const ZERO: Self = Self {
@@ -106,18 +93,18 @@ impl<const MODES: usize> ModalVector<MODES> {
     pub const LEN: usize = RAILS * FIELDS * MODES;
 
     /// The coefficients of one field of one rail.
-    pub fn field(&self, rail: Rail, field: Field) -> &[f64; MODES] {
+    pub fn field(&self, rail: Side, field: Field) -> &[f64; MODES] {
         &self.values[rail.index()][field.index()]
     }
 
     /// The coefficients of one field of one rail, mutable.
-    pub fn field_mut(&mut self, rail: Rail, field: Field) -> &mut [f64; MODES] {
+    pub fn field_mut(&mut self, rail: Side, field: Field) -> &mut [f64; MODES] {
         &mut self.values[rail.index()][field.index()]
     }
 
     /// The flat index (0 … 10·MODES − 1) of mode `mode_index` (0-based) of `field` on
     /// `rail`: rail-major, then field, then mode.
-    pub const fn flat_index(rail: Rail, field: Field, mode_index: usize) -> usize {
+    pub const fn flat_index(rail: Side, field: Field, mode_index: usize) -> usize {
         (rail.index() * FIELDS + field.index()) * MODES + mode_index
     }
 
@@ -318,7 +305,7 @@ impl RailLoad {
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct PointLoad {
     /// Which rail.
-    pub rail: Rail,
+    pub rail: Side,
     /// Ground position along the track, m.
     pub x_m: f64,
     /// The force and moments.

@@ -48,7 +48,8 @@
 use super::assembly::Generalized;
 use super::dof::{self, Axis, BolsterId, SideframeId, Translation, WAGON_DOF, WheelId, WheelsetId};
 use super::frames::{BodyFrames, TrackState};
-use crate::params::WagonParams;
+use crate::Side;
+use crate::wagon::WagonParams;
 
 /// The diagonal of the wagon's mass matrix (kg on translations, kg m² on rotations), in DOF
 /// order. The wheels' roll and yaw carry half the wheelset's inertia each, so that the
@@ -56,7 +57,7 @@ use crate::params::WagonParams;
 /// carries the wheel's `J_w`.
 ///
 /// ```
-/// use railslip_core::params::WagonParams;
+/// use railslip_core::wagon::WagonParams;
 /// use railslip_core::wagon::body_loads::mass_diagonal;
 /// let m = mass_diagonal(&WagonParams::loaded());
 /// let translations_x: f64 = [0, 6, 12, 18, 24, 30, 36, 42, 45, 48, 51].iter().map(|&i| m[i]).sum();
@@ -64,7 +65,7 @@ use crate::params::WagonParams;
 /// ```
 pub fn mass_diagonal(p: &WagonParams) -> [f64; WAGON_DOF] {
     let mut m = [0.0; WAGON_DOF];
-    let mut rigid = |dofs: [dof::DofIndex; 6], b: &crate::params::BodyParams| {
+    let mut rigid = |dofs: [dof::DofIndex; 6], b: &crate::wagon::BodyParams| {
         let values = [
             b.mass_kg,
             b.mass_kg,
@@ -126,7 +127,7 @@ fn plane_acceleration(
 /// the track frame's turning, as generalised forces (N, N m) in each body's own frame.
 ///
 /// ```
-/// use railslip_core::params::WagonParams;
+/// use railslip_core::wagon::WagonParams;
 /// use railslip_core::wagon::body_loads::body_loads;
 /// use railslip_core::wagon::frames::BodyFrames;
 /// let p = WagonParams::loaded();
@@ -169,7 +170,7 @@ pub fn body_loads(p: &WagonParams, frames: &BodyFrames) -> Generalized {
             t,
             sin_cos,
         );
-        for side in dof::Side::BOTH {
+        for side in Side::BOTH {
             let s = b.sideframe(side);
             translate(
                 dof::sideframe(s, Axis::Y),

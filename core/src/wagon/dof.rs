@@ -30,6 +30,8 @@
 //! The numbering of wheels follows the output convention of the issue: 1L, 1R, 2L, 2R, …
 //! (wheelset number w + 1, then the side).
 
+use crate::Side;
+
 /// Number of wagon degrees of freedom: car body 6 + 2 bolsters × 6 + 4 side frames × 6 +
 /// 4 wheelsets × 3 + 8 wheels × 3 (docs/parameters.md §0, "DOF bookkeeping").
 pub const WAGON_DOF: usize = 78;
@@ -147,38 +149,6 @@ pub enum WheelRotation {
     Spin,
     /// About z (rad), positive turns left.
     Yaw,
-}
-
-/// Which side of the wagon.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub enum Side {
-    /// +y.
-    Left,
-    /// −y.
-    Right,
-}
-
-impl Side {
-    /// Both sides, left first (the index order of wheels and side frames).
-    pub const BOTH: [Self; 2] = [Self::Left, Self::Right];
-
-    /// +1 for left, −1 for right: the sign of the side's y coordinate.
-    pub const fn sign(self) -> f64 {
-        match self {
-            Self::Left => 1.0,
-            Self::Right => -1.0,
-        }
-    }
-
-    /// 0 for left, 1 for right.
-    pub const fn index(self) -> usize {
-        match self {
-            Self::Left => 0,
-            Self::Right => 1,
-        }
-    }
 }
 
 /// A bolster, and with it a bogie: 0 front, 1 rear.

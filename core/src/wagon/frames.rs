@@ -50,7 +50,7 @@
 //! call (≈ 0.5 µs on the 2-core x86_64 build machine).
 
 use crate::alignment::{Alignment, TrackPoint};
-use crate::params::GeometryParams;
+use crate::wagon::GeometryParams;
 
 /// The track under one body: its station and the track's geometry there.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -276,7 +276,7 @@ impl Stations {
 ///
 /// ```
 /// use railslip_core::alignment::{Alignment, CurveParams};
-/// use railslip_core::params::WagonParams;
+/// use railslip_core::wagon::WagonParams;
 /// use railslip_core::wagon::frames::wagon_frames;
 /// let track = Alignment::new(CurveParams::paper_240m())?;
 /// let p = WagonParams::loaded();

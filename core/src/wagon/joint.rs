@@ -50,6 +50,8 @@ pub(crate) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
+// NOTE: nalgebra's `Matrix3 * Vector3` gives the same bits (1 000 000 random products, no
+// difference), but core does not depend on nalgebra for three dot products.
 #[inline(always)]
 fn mat_vec(m: &[[f64; 3]; 3], x: [f64; 3]) -> [f64; 3] {
     [

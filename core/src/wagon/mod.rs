@@ -15,7 +15,11 @@
 //! - [`elements`]: the connection elements themselves, each a small pure force law with its
 //!   own parameters, state and tests.
 //!
-//! The parameters are [`crate::params::WagonParams`]. Everything here is a *law* in the
+//! - `params`: the wagon's inputs as plain `Copy` data with provenance-documented defaults
+//!   ([`WagonParams`], loaded and tare), each element's own parameters beside its law in
+//!   [`elements`].
+//!
+//! Everything here is a *law* in the
 //! sense of the style guide: plain `Copy` inputs in, forces and a new element state out. The
 //! simulation (`sim/`) owns the state between steps and calls the laws in a fixed order:
 //! frames → element forces (+ body loads, gyroscopic loads, contact forces) → solve.
@@ -23,7 +27,7 @@
 //! # Example
 //!
 //! ```
-//! use railslip_core::params::WagonParams;
+//! use railslip_core::wagon::WagonParams;
 //! use railslip_core::wagon::{ElementState, element_forces, statics};
 //! use railslip_core::wagon::body_loads::body_loads;
 //! use railslip_core::wagon::frames::{BodyFrames, FrameOffsets};
@@ -42,10 +46,14 @@ pub mod dof;
 pub mod elements;
 pub mod frames;
 mod joint;
+mod params;
 pub mod statics;
 
 pub use self::assembly::{ElementState, Generalized, element_forces};
 pub use self::body_loads::{body_loads, gyroscopic_loads, mass_diagonal};
 pub use self::dof::WAGON_DOF;
+pub use self::elements::centre_bowl::CALIBRATED_CENTRE_BOWL_MU;
+pub use self::elements::wedge::CALIBRATED_WEDGE_MU;
 pub use self::frames::{BodyFrames, FrameOffsets, WagonFrames, wagon_frames};
+pub use self::params::{BodyParams, GeometryParams, WagonParams, WheelsetParams};
 pub use self::statics::{StaticEquilibrium, StaticsError, static_equilibrium, static_wheel_loads};

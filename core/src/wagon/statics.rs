@@ -27,9 +27,10 @@
 //! # Numerics
 //!
 //! [`solve_static`], Newton's method with a fixed count ([`NEWTON_ITERATIONS`]) on any
-//! residual the caller gives (the simulation uses it with its full contact model): the
-//! tangent `K = −∂R/∂q` by central differences of `R` (step [`JACOBIAN_STEP`]), factored by
-//! Gauss elimination with partial pivoting in owned storage ([`StaticsWorkspace`], 48 KB).
+//! residual the caller gives (the simulation uses it with its full contact model), by
+//! [`crate::numerics::newton`]: the tangent `K = −∂R/∂q` by central differences of `R`
+//! (step [`JACOBIAN_STEP`]), factored by Gauss elimination with partial pivoting
+//! ([`crate::numerics::lu`]) in owned storage ([`StaticsWorkspace`], 48 KB).
 //! The rigid-body directions that nothing holds on rigid frictionless rails (longitudinal,
 //! lateral and yaw of the whole wagon, the wheelsets' common spin) make `K` singular; a
 //! diagonal regularisation `ε = 1e-9·max K_jj` keeps the factorisation regular. The
@@ -46,8 +47,10 @@ use super::assembly::{ElementState, contact_lever_m, element_forces};
 use super::body_loads::body_loads;
 use super::dof::{self, WAGON_DOF, WheelId};
 use super::frames::{BodyFrames, FrameOffsets};
+use crate::Side;
 use crate::contact::hertz::{Curvatures, Elastic, HertzContact};
-use crate::params::WagonParams;
+use crate::numerics::newton;
+use crate::wagon::WagonParams;
 use crate::{ParamError, Short, ValidRange};
 use core::fmt;
 
@@ -152,27 +155,28 @@ pub struct StaticEquilibrium {
     pub residual_n: f64,
 }
 
-/// Owned storage for the dense factorisation: the 78 × 78 tangent and its pivots. 48 KB:
-/// embedded callers place it (static, heap) rather than on a small stack.
-#[derive(Debug, Clone)]
-pub struct StaticsWorkspace {
-    matrix: [[f64; WAGON_DOF]; WAGON_DOF],
-    pivots: [usize; WAGON_DOF],
-}
+/// Owned storage for the dense factorisation of [`solve_static`]: the 78 × 78 tangent and
+/// its pivots. 48 KB: embedded callers place it (static, heap) rather than on a small stack.
+pub type StaticsWorkspace = newton::Workspace<WAGON_DOF>;
 
-impl StaticsWorkspace {
-    /// A zeroed workspace.
-    pub const fn new() -> Self {
-        Self {
-            matrix: [[0.0; WAGON_DOF]; WAGON_DOF],
-            pivots: [0; WAGON_DOF],
+/// Which DOFs [`solve_static`] holds at their start value: their residual is the force
+/// that holds them, and the solve balances every other DOF.
+pub type Held = newton::Held<WAGON_DOF>;
+
+impl newton::Held<WAGON_DOF> {
+    /// The wheelsets' guidance: each wheelset's longitudinal and lateral translation and
+    /// each wheel's yaw. These are the directions a rolling wheelset finds by its creep
+    /// forces; the rest of the wagon hangs on them through its suspension.
+    pub fn wheelset_guidance() -> Self {
+        let mut held = [false; WAGON_DOF];
+        for w in dof::WheelsetId::ALL {
+            held[dof::wheelset(w, dof::Translation::X).get()] = true;
+            held[dof::wheelset(w, dof::Translation::Y).get()] = true;
+            for side in Side::BOTH {
+                held[dof::wheel(w.wheel(side), dof::WheelRotation::Yaw).get()] = true;
+            }
         }
-    }
-}
-
-impl Default for StaticsWorkspace {
-    fn default() -> Self {
-        Self::new()
+        Self(held)
     }
 }
 
@@ -255,140 +259,20 @@ pub fn solve_static<F>(
 where
     F: FnMut(&[f64; WAGON_DOF]) -> [f64; WAGON_DOF],
 {
-    let tolerance = RESIDUAL_TOLERANCE * weight_n;
-    // NOTE: a held DOF's residual is the force that holds it: it is not the solve's to
-    // balance, so it is taken out before every use.
-    let mut residual = free_part(held, residual);
-    let mut q = q0;
-    let mut factored = false;
-    for _ in 0..NEWTON_ITERATIONS {
-        let r = residual(&q);
-        let (size, _) = largest(&r);
-        if !factored || size.is_nan() || size > tolerance {
-            tangent(ws, &q, held, &mut residual)?;
-            factored = true;
-        }
-        let mut dq = lu_solve(&ws.matrix, &ws.pivots, r);
-        let (size, _) = largest(&dq);
-        if size > MAX_STEP {
-            let scale = MAX_STEP / size;
-            for x in dq.iter_mut() {
-                *x *= scale;
-            }
-        }
-        for k in 0..WAGON_DOF {
-            q[k] += dq[k];
-        }
-    }
-    let (worst, at) = largest(&residual(&q));
-    if worst.is_nan() || worst > tolerance {
-        return Err(StaticsError::NotConverged {
-            residual_n: worst,
-            dof: dof::DofIndex::new(at).unwrap_or(dof::carbody(dof::Axis::X)),
-        });
-    }
-    Ok((q, worst))
-}
-
-/// The regularised, factored tangent `−∂R/∂q` at `q` into `ws`.
-fn tangent<F>(
-    ws: &mut StaticsWorkspace,
-    q: &[f64; WAGON_DOF],
-    held: &Held,
-    residual: &mut F,
-) -> Result<(), StaticsError>
-where
-    F: FnMut(&[f64; WAGON_DOF]) -> [f64; WAGON_DOF],
-{
-    for j in 0..WAGON_DOF {
-        if held.0[j] {
-            // NOTE: the held DOF's row is zero (its residual is taken out) and so is its
-            // column: set to the identity, it keeps the DOF where it is.
-            for (i, row) in ws.matrix.iter_mut().enumerate() {
-                row[j] = if i == j { 1.0 } else { 0.0 };
-            }
-            continue;
-        }
-        let mut plus = *q;
-        plus[j] += JACOBIAN_STEP;
-        let mut minus = *q;
-        minus[j] -= JACOBIAN_STEP;
-        let (rp, rm) = (residual(&plus), residual(&minus));
-        for i in 0..WAGON_DOF {
-            ws.matrix[i][j] = -(rp[i] - rm[i]) / (2.0 * JACOBIAN_STEP);
-        }
-    }
-    let mut max_diag: f64 = 0.0;
-    for (i, row) in ws.matrix.iter().enumerate() {
-        max_diag = libm::fmax(max_diag, libm::fabs(row[i]));
-    }
-    // NOTE: the rigid-body directions have no stiffness; see the module docs.
-    let eps = 1e-9 * max_diag;
-    for (i, row) in ws.matrix.iter_mut().enumerate() {
-        row[i] += eps;
-    }
-    lu_factor(&mut ws.matrix, &mut ws.pivots)
-}
-
-/// Which DOFs [`solve_static`] holds at their start value: their residual is the force
-/// that holds them, and the solve balances every other DOF.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Held(pub [bool; WAGON_DOF]);
-
-impl Held {
-    /// Nothing held: the full equilibrium.
-    pub const NONE: Self = Self([false; WAGON_DOF]);
-
-    /// The wheelsets' guidance: each wheelset's longitudinal and lateral translation and
-    /// each wheel's yaw. These are the directions a rolling wheelset finds by its creep
-    /// forces; the rest of the wagon hangs on them through its suspension.
-    pub fn wheelset_guidance() -> Self {
-        let mut held = [false; WAGON_DOF];
-        for w in dof::WheelsetId::ALL {
-            held[dof::wheelset(w, dof::Translation::X).get()] = true;
-            held[dof::wheelset(w, dof::Translation::Y).get()] = true;
-            for side in dof::Side::BOTH {
-                held[dof::wheel(w.wheel(side), dof::WheelRotation::Yaw).get()] = true;
-            }
-        }
-        Self(held)
-    }
-
-    /// `r` with the held components set to zero.
-    pub fn free(&self, mut r: [f64; WAGON_DOF]) -> [f64; WAGON_DOF] {
-        for (x, &h) in r.iter_mut().zip(self.0.iter()) {
-            if h {
-                *x = 0.0;
-            }
-        }
-        r
-    }
-}
-
-/// `residual` with the held components taken out.
-fn free_part<'a, F>(
-    held: &'a Held,
-    mut residual: F,
-) -> impl FnMut(&[f64; WAGON_DOF]) -> [f64; WAGON_DOF] + 'a
-where
-    F: FnMut(&[f64; WAGON_DOF]) -> [f64; WAGON_DOF] + 'a,
-{
-    move |q| held.free(residual(q))
-}
-
-/// The largest magnitude in `x` and its index; a NaN counts as the largest.
-fn largest(x: &[f64; WAGON_DOF]) -> (f64, usize) {
-    let (mut worst, mut at) = (0.0, 0);
-    for (k, v) in x.iter().enumerate() {
-        if v.is_nan() {
-            return (f64::NAN, k);
-        }
-        if libm::fabs(*v) > worst {
-            worst = libm::fabs(*v);
-            at = k;
-        }
-    }
-    (worst, at)
+    let settings = newton::Settings {
+        iterations: NEWTON_ITERATIONS,
+        max_step: MAX_STEP,
+        jacobian_step: JACOBIAN_STEP,
+        tolerance: RESIDUAL_TOLERANCE * weight_n,
+    };
+    let dof_at = |k: usize| dof::DofIndex::new(k).unwrap_or(dof::carbody(dof::Axis::X));
+    newton::solve(ws, q0, held, residual, &settings).map_err(|e| match e {
+        newton::Error::Singular { index } => StaticsError::Singular { dof: dof_at(index) },
+        newton::Error::NotConverged { residual, index } => StaticsError::NotConverged {
+            residual_n: residual,
+            dof: dof_at(index),
+        },
+    })
 }
 
 /// The static equilibrium of `p` (see the module docs), with the factorisation in `ws`.
@@ -451,7 +335,7 @@ pub fn static_equilibrium(p: &WagonParams) -> Result<StaticEquilibrium, StaticsE
 /// The static wheel loads (N), wheel order 1L, 1R, 2L, … (see the module docs).
 ///
 /// ```
-/// use railslip_core::params::WagonParams;
+/// use railslip_core::wagon::WagonParams;
 /// use railslip_core::wagon::statics::static_wheel_loads;
 /// let p = WagonParams::loaded();
 /// let loads = static_wheel_loads(&p)?;
@@ -465,68 +349,6 @@ pub fn static_equilibrium(p: &WagonParams) -> Result<StaticEquilibrium, StaticsE
 /// As [`static_equilibrium_in`].
 pub fn static_wheel_loads(p: &WagonParams) -> Result<[f64; 8], StaticsError> {
     Ok(static_equilibrium(p)?.wheel_loads_n)
-}
-
-/// In-place LU factorisation with partial pivoting (Doolittle, row swaps recorded in
-/// `pivots`).
-fn lu_factor(
-    a: &mut [[f64; WAGON_DOF]; WAGON_DOF],
-    pivots: &mut [usize; WAGON_DOF],
-) -> Result<(), StaticsError> {
-    for k in 0..WAGON_DOF {
-        let mut best = k;
-        let mut best_abs = libm::fabs(a[k][k]);
-        for (i, row) in a.iter().enumerate().skip(k + 1) {
-            let v = libm::fabs(row[k]);
-            if v > best_abs {
-                best = i;
-                best_abs = v;
-            }
-        }
-        // NOTE: a NaN pivot (a NaN residual) is singular too.
-        if best_abs.is_nan() || best_abs <= 0.0 {
-            return Err(StaticsError::Singular {
-                dof: dof::DofIndex::new(k).unwrap_or(dof::carbody(dof::Axis::X)),
-            });
-        }
-        pivots[k] = best;
-        a.swap(k, best);
-        let pivot_row = a[k];
-        for row in a.iter_mut().skip(k + 1) {
-            let factor = row[k] / pivot_row[k];
-            row[k] = factor;
-            for c in (k + 1)..WAGON_DOF {
-                row[c] -= factor * pivot_row[c];
-            }
-        }
-    }
-    Ok(())
-}
-
-/// Solves `A x = b` with the factors of [`lu_factor`].
-fn lu_solve(
-    lu: &[[f64; WAGON_DOF]; WAGON_DOF],
-    pivots: &[usize; WAGON_DOF],
-    mut b: [f64; WAGON_DOF],
-) -> [f64; WAGON_DOF] {
-    for (k, &p) in pivots.iter().enumerate() {
-        b.swap(k, p);
-    }
-    for i in 0..WAGON_DOF {
-        let mut s = b[i];
-        for j in 0..i {
-            s -= lu[i][j] * b[j];
-        }
-        b[i] = s;
-    }
-    for i in (0..WAGON_DOF).rev() {
-        let mut s = b[i];
-        for j in (i + 1)..WAGON_DOF {
-            s -= lu[i][j] * b[j];
-        }
-        b[i] = s / lu[i][i];
-    }
-    b
 }
 
 #[cfg(test)]
@@ -718,34 +540,5 @@ mod tests {
         p.bolster.mass_kg = -650.0;
         let e = static_equilibrium(&p).unwrap_err();
         assert!(matches!(e, StaticsError::Param(pe) if pe.name == "wagon.bolster.mass_kg"));
-    }
-
-    #[test]
-    fn lu_solves_a_small_system() {
-        let mut a = [[0.0; WAGON_DOF]; WAGON_DOF];
-        for (i, row) in a.iter_mut().enumerate() {
-            for (j, x) in row.iter_mut().enumerate() {
-                let gap = i.abs_diff(j);
-                *x = 1.0 / (1.0 + gap as f64) + if i == j { 3.0 } else { 0.0 };
-            }
-        }
-        // Needs row swaps: a zero leading entry.
-        a[0][0] = 0.0;
-        let x_true: [f64; WAGON_DOF] = core::array::from_fn(|i| libm::sin(i as f64));
-        let mut b = [0.0; WAGON_DOF];
-        for i in 0..WAGON_DOF {
-            b[i] = (0..WAGON_DOF).map(|j| a[i][j] * x_true[j]).sum();
-        }
-        let mut piv = [0; WAGON_DOF];
-        lu_factor(&mut a, &mut piv).unwrap();
-        let x = lu_solve(&a, &piv, b);
-        for i in 0..WAGON_DOF {
-            assert!(
-                libm::fabs(x[i] - x_true[i]) < 1e-12,
-                "{i}: {} vs {}",
-                x[i],
-                x_true[i]
-            );
-        }
     }
 }

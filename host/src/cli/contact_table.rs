@@ -21,11 +21,12 @@
 //! its values are null where it is not (the flange alone carries the wheel). See
 //! [`crate::contact_table`] for the conventions.
 
+use railslip_core::Side;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use clap::Args;
-use railslip_core::contact::table::{ContactGeometry, ContactPoint, Side};
+use railslip_core::contact::table::{ContactGeometry, ContactPoint};
 use serde::Serialize;
 
 use super::output::{Report, emit};

@@ -2,7 +2,7 @@
 //! (core::wagon), analysed by [`crate::wagon_analysis`].
 
 use clap::{Args, Subcommand, ValueEnum};
-use railslip_core::params::WagonParams;
+use railslip_core::wagon::WagonParams;
 use serde::Serialize;
 
 use super::output::{Report, emit};

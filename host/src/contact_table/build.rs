@@ -2,9 +2,10 @@
 //! the core grid, sorted into tread and flange points by contact angle and kept within
 //! the gap tolerance; and the conversion to core's fixed-array [`ContactTable`].
 
+use railslip_core::Side;
 use railslip_core::contact::table::{
     CENTRE, ContactGeometry, ContactTable, FLANGE_ANGLE_RAD, FLANGE_GAP_TOLERANCE_M, LEN,
-    ShiftGrid, Side, TableError, WheelsetPose,
+    ShiftGrid, TableError, WheelsetPose,
 };
 
 use super::conicity::{self, DEFAULT_AMPLITUDE_M};

@@ -40,10 +40,11 @@
 //!
 //! The criterion was fixed before the shipped pairs were checked against it.
 
+use railslip_core::Side;
 use railslip_core::contact::hertz::{Curvatures, Elastic, HertzContact};
 use railslip_core::contact::kalker::KalkerCoefficients;
-use railslip_core::contact::table::{CENTRE, ContactPoint, FLANGE_ANGLE_RAD, LEN, Side};
-use railslip_core::params::WagonParams;
+use railslip_core::contact::table::{CENTRE, ContactPoint, FLANGE_ANGLE_RAD, LEN};
+use railslip_core::wagon::WagonParams;
 
 use super::build::BuiltTable;
 

@@ -2,10 +2,11 @@
 //! shipped profiles' conicities, and bad inputs. Each asserts a number with a stated
 //! tolerance.
 
+use railslip_core::Side;
 use std::sync::OnceLock;
 
 use railslip_core::contact::table::{
-    CENTRE, ContactGeometry, ContactPoint, FLANGE_ANGLE_RAD, LEN, ShiftGrid, Side,
+    CENTRE, ContactGeometry, ContactPoint, FLANGE_ANGLE_RAD, LEN, ShiftGrid,
 };
 
 use super::placement::DEFAULT_GAUGE_M;

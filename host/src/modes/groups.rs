@@ -23,7 +23,8 @@
 //!   (θx), summed over all modes of the field.
 
 use nalgebra::Complex;
-use railslip_core::track::{Field, ModalVector, Rail};
+use railslip_core::Side;
+use railslip_core::track::{Field, ModalVector};
 use railslip_core::wagon::dof::{self, WAGON_DOF, WheelRotation, WheelsetId};
 
 /// One group's share of a mode's kinetic energy.
@@ -79,8 +80,8 @@ pub fn kinetic_shares(
             (WheelRotation::Spin, "spin", "axle torsion"),
             (WheelRotation::Yaw, "yaw", "axle bending (yaw)"),
         ] {
-            let l = dof::wheel(w.wheel(dof::Side::Left), r).get();
-            let rr = dof::wheel(w.wheel(dof::Side::Right), r).get();
+            let l = dof::wheel(w.wheel(Side::Left), r).get();
+            let rr = dof::wheel(w.wheel(Side::Right), r).get();
             // NOTE: the two wheels of a wheelset carry equal inertias (params::wagon).
             let i = 0.5 * (wagon_mass[l] + wagon_mass[rr]);
             let m = (wagon_v[l] + wagon_v[rr]) * 0.5;
@@ -89,8 +90,8 @@ pub fn kinetic_shares(
             add(format!("ws{n} {diff}"), 0.5 * i * d.norm_sqr());
         }
     }
-    for rail in Rail::ALL {
-        let high = (rail == Rail::Left) == left_is_high;
+    for rail in Side::BOTH {
+        let high = (rail == Side::Left) == left_is_high;
         let r = if high { "high rail" } else { "low rail" };
         for field in Field::ALL {
             let kind = match field {
@@ -142,16 +143,8 @@ mod tests {
         let mass = [2.0; WAGON_DOF];
         let track_mass = vec![1.0; 10 * 32];
         let track_v = vec![Complex::new(0.0, 0.0); 10 * 32];
-        let l = dof::wheel(
-            WheelsetId::ALL[0].wheel(dof::Side::Left),
-            WheelRotation::Spin,
-        )
-        .get();
-        let r = dof::wheel(
-            WheelsetId::ALL[0].wheel(dof::Side::Right),
-            WheelRotation::Spin,
-        )
-        .get();
+        let l = dof::wheel(WheelsetId::ALL[0].wheel(Side::Left), WheelRotation::Spin).get();
+        let r = dof::wheel(WheelsetId::ALL[0].wheel(Side::Right), WheelRotation::Spin).get();
         let mut v = vec![Complex::new(0.0, 0.0); WAGON_DOF];
         v[l] = Complex::new(1.0, 0.0);
         v[r] = Complex::new(-1.0, 0.0);

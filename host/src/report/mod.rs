@@ -7,7 +7,7 @@ pub mod runs;
 
 use std::fmt::Write as _;
 
-use railslip_core::params::{CALIBRATED_CENTRE_BOWL_MU, CALIBRATED_WEDGE_MU};
+use railslip_core::wagon::{CALIBRATED_CENTRE_BOWL_MU, CALIBRATED_WEDGE_MU};
 
 pub use self::findings::{Finding, Outcome, Results, evaluate};
 use crate::run::Summary;

@@ -5,8 +5,8 @@
 use railslip_core::alignment::{CurveDirection, CurveParams};
 use railslip_core::contact::equivalent::SaturationRule;
 use railslip_core::contact::stick_slip::FrictionLaw;
-use railslip_core::params::WagonParams;
 use railslip_core::sim::{STEP_RANGE_S, SimParams};
+use railslip_core::wagon::WagonParams;
 
 use crate::plant::MODE_COUNTS;
 use crate::show::Short;

@@ -28,8 +28,8 @@
 
 use nalgebra::{DMatrix, DVector};
 use railslip_core::contact::hertz::Elastic;
-use railslip_core::params::WagonParams;
 use railslip_core::wagon::WAGON_DOF;
+use railslip_core::wagon::WagonParams;
 use railslip_core::wagon::assembly::contact_lever_m;
 use railslip_core::wagon::body_loads::mass_diagonal;
 use railslip_core::wagon::dof::{self, WheelId};

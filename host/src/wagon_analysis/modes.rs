@@ -32,8 +32,9 @@
 //! the DOF holding the largest share of its kinetic energy.
 
 use nalgebra::{DMatrix, DVector};
+use railslip_core::Side;
 use railslip_core::wagon::WAGON_DOF;
-use railslip_core::wagon::dof::{self, Axis, BolsterId, Side, WheelsetId};
+use railslip_core::wagon::dof::{self, Axis, BolsterId, WheelsetId};
 
 use super::linear::LinearWagon;
 
@@ -217,7 +218,7 @@ pub fn wagon_modes(lin: &LinearWagon) -> ModeSet {
 mod tests {
     use super::super::linear::{WedgeLinearisation, linearise};
     use super::*;
-    use railslip_core::params::WagonParams;
+    use railslip_core::wagon::WagonParams;
 
     #[test]
     fn torsion_is_75_6_hz_and_every_name_is_present() {

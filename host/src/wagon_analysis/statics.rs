@@ -1,7 +1,7 @@
 //! The static wheel loads of the wagon on straight level track (core's
 //! [`static_equilibrium`]), summarised.
 
-use railslip_core::params::WagonParams;
+use railslip_core::wagon::WagonParams;
 use railslip_core::wagon::statics::{StaticEquilibrium, WHEEL_NAMES, static_equilibrium};
 
 use super::statics_error;

@@ -3,9 +3,9 @@
 //! and check them against these), for setting initial conditions and for tests.
 
 use super::{LAT, ModalTrack, PITCH, TORS, VERT, YAW};
+use crate::numerics::newmark::{BETA, GAMMA};
 use crate::track::modal_track::TrackEnergy;
 use crate::track::modes::{scatter, series_sum};
-use crate::track::newmark::{BETA, GAMMA};
 use crate::track::state::{ModalVector, RAILS};
 
 impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {

@@ -11,12 +11,14 @@ mod step;
 
 use super::error::TrackError;
 use super::modes::{Harmonics, PointShapes, scatter, series_sum, series_sums};
-use super::newmark::{self, BETA, GAMMA};
+use super::newmark;
 use super::params::TrackParams;
 use super::projection::Projection;
-use super::state::{Field, ModalVector, Rail, RailContactPoint, RailLoad, RailPoint, TrackState};
+use super::state::{Field, ModalVector, RailContactPoint, RailLoad, RailPoint, TrackState};
 use super::support::SupportEquivalent;
 use super::timoshenko::{BendingMode, Plane, TorsionMode};
+use crate::Side;
+use crate::numerics::newmark::{BETA, GAMMA};
 
 const LAT: usize = Field::Lateral.index();
 const VERT: usize = Field::Vertical.index();
@@ -117,15 +119,16 @@ pub struct TrackEnergy {
 /// # Example
 ///
 /// ```
-/// use railslip_core::track::{ModalTrack, PointLoad, Rail, RailLoad, TrackParams};
+/// use railslip_core::Side;
+/// use railslip_core::track::{ModalTrack, PointLoad, RailLoad, TrackParams};
 /// // 32 modes per field over 16 bays (10.96 m), default AS 60 track.
 /// let mut track = ModalTrack::<32, 15>::new(TrackParams::default())?;
 /// let x = 5.0; // m, ground position (the window starts at 0)
-/// let wheel = [PointLoad { rail: Rail::Left, x_m: x, load: RailLoad::vertical(100e3) }];
+/// let wheel = [PointLoad { rail: Side::Left, x_m: x, load: RailLoad::vertical(100e3) }];
 /// for _ in 0..2000 {
 ///     track.step(&wheel)?;
 /// }
-/// let w = track.rail_point(Rail::Left, x)?.vertical_m;
+/// let w = track.rail_point(Side::Left, x)?.vertical_m;
 /// assert!(w > 0.5e-3 && w < 1.5e-3, "{w}"); // about 1 mm under 100 kN, downwards
 /// # Ok::<(), railslip_core::track::TrackError>(())
 /// ```
@@ -413,7 +416,7 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
     /// # Errors
     ///
     /// [`TrackError::OutsideWindow`].
-    pub fn rail_point(&self, rail: Rail, x_m: f64) -> Result<RailPoint, TrackError> {
+    pub fn rail_point(&self, rail: Side, x_m: f64) -> Result<RailPoint, TrackError> {
         Ok(self.rail_point_at(rail, &self.point_shapes(x_m)?))
     }
 
@@ -439,7 +442,7 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
 
     /// [`Self::rail_point`] with the shapes already evaluated (no `sincos`). The shapes must
     /// come from [`Self::point_shapes`] of this track since the last window jump.
-    pub fn rail_point_at(&self, rail: Rail, shapes: &PointShapes<MODES>) -> RailPoint {
+    pub fn rail_point_at(&self, rail: Side, shapes: &PointShapes<MODES>) -> RailPoint {
         let q = &self.state.displacement.values[rail.index()];
         let v = &self.state.velocity.values[rail.index()];
         // NOTE: one pass over each series' shapes for all its fields (modes.rs): v, w and θx
@@ -469,7 +472,7 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
 
     /// The fields of [`Self::rail_point_at`] that a wheel contact reads, bit for bit the
     /// same values, from seven series sums instead of ten (the step's contacts use it).
-    pub fn rail_contact_at(&self, rail: Rail, shapes: &PointShapes<MODES>) -> RailContactPoint {
+    pub fn rail_contact_at(&self, rail: Side, shapes: &PointShapes<MODES>) -> RailContactPoint {
         let q = &self.state.displacement.values[rail.index()];
         let v = &self.state.velocity.values[rail.index()];
         let [lat, vert, tors, lat_r, vert_r, tors_r] = series_sums(
@@ -495,14 +498,14 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
     /// # Errors
     ///
     /// [`TrackError::OutsideWindow`]; nothing is added then.
-    pub fn add_load(&mut self, rail: Rail, x_m: f64, load: &RailLoad) -> Result<(), TrackError> {
+    pub fn add_load(&mut self, rail: Side, x_m: f64, load: &RailLoad) -> Result<(), TrackError> {
         let shapes = self.point_shapes(x_m)?;
         self.add_load_at(rail, &shapes, load);
         Ok(())
     }
 
     /// [`Self::add_load`] with the shapes already evaluated (no `sincos`).
-    pub fn add_load_at(&mut self, rail: Rail, shapes: &PointShapes<MODES>, load: &RailLoad) {
+    pub fn add_load_at(&mut self, rail: Side, shapes: &PointShapes<MODES>, load: &RailLoad) {
         let torsion = load.torsion_n_m + self.params.rail.head_offset_m * load.lateral_n;
         let f = &mut self.load.values[rail.index()];
         scatter(&mut f[LAT], &shapes.sin, load.lateral_n);

@@ -3,10 +3,10 @@
 //! window jump.
 
 use super::{BendingSolve, LAT, ModalTrack, TORS, TorsionSolve, VERT};
+use crate::numerics::newmark::{BETA, GAMMA};
 use crate::track::aliasing;
 use crate::track::error::TrackError;
 use crate::track::moving_window::jump_due;
-use crate::track::newmark::{BETA, GAMMA};
 use crate::track::state::PointLoad;
 
 impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {

@@ -1,6 +1,7 @@
 //! Unit tests of [`ModalTrack`]: construction errors, the matrix-free products, the step's
 //! statics and energy behaviour, the interface, and the window jump.
 
+use crate::Side;
 use proptest::prelude::*;
 
 use super::*;
@@ -396,7 +397,7 @@ fn a_constant_load_settles_to_the_static_equilibrium() {
     let mut t = Small::new(settling()).unwrap();
     let x = 5.5;
     let loads = [PointLoad {
-        rail: Rail::Left,
+        rail: Side::Left,
         x_m: x,
         load: RailLoad::vertical(100e3),
     }];
@@ -405,7 +406,7 @@ fn a_constant_load_settles_to_the_static_equilibrium() {
     let mut kq = ModalVector::ZERO;
     let f = {
         let mut probe = t.clone();
-        probe.add_load(Rail::Left, x, &loads[0].load).unwrap();
+        probe.add_load(Side::Left, x, &loads[0].load).unwrap();
         *probe.load()
     };
     t.apply_stiffness(&t.state().displacement, &mut kq);
@@ -421,7 +422,7 @@ fn a_constant_load_settles_to_the_static_equilibrium() {
     }
     let rel = libm::sqrt(res / f.dot(&f));
     assert!(rel < 1e-6, "relative residual {rel}");
-    let p = t.rail_point(Rail::Left, x).unwrap();
+    let p = t.rail_point(Side::Left, x).unwrap();
     assert!(
         p.vertical_m > 0.7e-3 && p.vertical_m < 1.0e-3,
         "{}",
@@ -429,7 +430,7 @@ fn a_constant_load_settles_to_the_static_equilibrium() {
     );
     assert!(p.vertical_mps.abs() < 1e-6);
     // The right rail is untouched.
-    let q = t.rail_point(Rail::Right, x).unwrap();
+    let q = t.rail_point(Side::Right, x).unwrap();
     assert_eq!(q, RailPoint::default());
 }
 
@@ -438,12 +439,12 @@ fn a_lateral_head_force_twists_the_rail_towards_the_force() {
     let mut t = Small::new(settling()).unwrap();
     let x = 5.5;
     let loads = [PointLoad {
-        rail: Rail::Right,
+        rail: Side::Right,
         x_m: x,
         load: RailLoad::lateral(20e3),
     }];
     settle(&mut t, &loads, 4000);
-    let p = t.rail_point(Rail::Right, x).unwrap();
+    let p = t.rail_point(Side::Right, x).unwrap();
     assert!(p.lateral_m > 0.0, "{p:?}");
     assert!(
         p.torsion_rad > 0.0,
@@ -464,7 +465,7 @@ fn deflection_at_midspan_exceeds_that_above_a_sleeper() {
     settle(
         &mut mid,
         &[PointLoad {
-            rail: Rail::Left,
+            rail: Side::Left,
             x_m: xm,
             load,
         }],
@@ -473,14 +474,14 @@ fn deflection_at_midspan_exceeds_that_above_a_sleeper() {
     settle(
         &mut sl,
         &[PointLoad {
-            rail: Rail::Left,
+            rail: Side::Left,
             x_m: xs,
             load,
         }],
         3000,
     );
-    let wm = mid.rail_point(Rail::Left, xm).unwrap().vertical_m;
-    let ws = sl.rail_point(Rail::Left, xs).unwrap().vertical_m;
+    let wm = mid.rail_point(Side::Left, xm).unwrap().vertical_m;
+    let ws = sl.rail_point(Side::Left, xs).unwrap().vertical_m;
     assert!(wm > ws * 1.01, "midspan {wm} sleeper {ws}");
 }
 
@@ -554,12 +555,12 @@ fn positions_outside_the_window_are_reported_and_change_nothing() {
     let before = *t.state();
     let bad = [
         PointLoad {
-            rail: Rail::Left,
+            rail: Side::Left,
             x_m: 3.0,
             load: RailLoad::vertical(1e5),
         },
         PointLoad {
-            rail: Rail::Left,
+            rail: Side::Left,
             x_m: -0.1,
             load: RailLoad::vertical(1e5),
         },
@@ -569,10 +570,10 @@ fn positions_outside_the_window_are_reported_and_change_nothing() {
         Err(TrackError::OutsideWindow { .. })
     ));
     assert_eq!(*t.state(), before);
-    assert!(t.rail_point(Rail::Left, 11.0).is_err());
-    assert!(t.rail_point(Rail::Left, f64::NAN).is_err());
+    assert!(t.rail_point(Side::Left, 11.0).is_err());
+    assert!(t.rail_point(Side::Left, f64::NAN).is_err());
     assert!(
-        t.add_load(Rail::Left, 20.0, &RailLoad::vertical(1.0))
+        t.add_load(Side::Left, 20.0, &RailLoad::vertical(1.0))
             .is_err()
     );
     assert_eq!(*t.load(), ModalVector::ZERO);
@@ -592,7 +593,7 @@ proptest! {
         t.state_mut().displacement = x;
         t.state_mut().velocity = modal_from::<32>(&v);
         let xi = at * t.window_length_m();
-        let p = t.rail_point(Rail::Right, xi).unwrap();
+        let p = t.rail_point(Side::Right, xi).unwrap();
         let l = t.window_length_m();
         let series = |f: usize, cosine: bool| -> f64 {
             (0..32)
@@ -622,7 +623,7 @@ fn identical_runs_give_identical_bits() {
         for i in 0..500 {
             let x = 4.0 + 13.9 * 1e-4 * i as f64;
             let l = [PointLoad {
-                rail: Rail::Left,
+                rail: Side::Left,
                 x_m: x,
                 load: RailLoad {
                     lateral_n: 1e4,
@@ -660,15 +661,15 @@ fn a_jump_preserves_the_rail_deflection_at_the_contact() {
             ..load
         };
         t.step(&[PointLoad {
-            rail: Rail::Left,
+            rail: Side::Left,
             x_m: x,
             load: l,
         }])
         .unwrap();
         x += speed * h;
-        let before = t.rail_point(Rail::Left, x).unwrap();
+        let before = t.rail_point(Side::Left, x).unwrap();
         if t.shift_window_if_due(x) {
-            let after = t.rail_point(Rail::Left, x).unwrap();
+            let after = t.rail_point(Side::Left, x).unwrap();
             let dw = (after.vertical_m - before.vertical_m).abs() / before.vertical_m;
             let dv = (after.head_lateral_m - before.head_lateral_m).abs() / before.head_lateral_m;
             assert!(dw < 0.01, "vertical deflection changed by {dw}");
@@ -699,16 +700,16 @@ fn shared_shapes_give_the_same_motion_and_loads() {
     );
     let shapes = a.point_shapes(x).unwrap();
     assert_eq!(
-        a.rail_point_at(Rail::Left, &shapes),
-        b.rail_point(Rail::Left, x).unwrap()
+        a.rail_point_at(Side::Left, &shapes),
+        b.rail_point(Side::Left, x).unwrap()
     );
     // The contact's subset is the same values, bit for bit.
     assert_eq!(
-        a.rail_contact_at(Rail::Left, &shapes),
-        RailContactPoint::from(&a.rail_point_at(Rail::Left, &shapes))
+        a.rail_contact_at(Side::Left, &shapes),
+        RailContactPoint::from(&a.rail_point_at(Side::Left, &shapes))
     );
-    a.add_load_at(Rail::Left, &shapes, &load);
-    b.add_load(Rail::Left, x, &load).unwrap();
+    a.add_load_at(Side::Left, &shapes, &load);
+    b.add_load(Side::Left, x, &load).unwrap();
     assert_eq!(a.load(), b.load());
 }
 

@@ -10,8 +10,9 @@
 //! A diagnostic for the energy balance (`sim::energy`): not on the step path.
 
 use super::{ElementState, bowl_joint, primary_joint, secondary_joint, wedge_columns};
-use crate::params::WagonParams;
-use crate::wagon::dof::{self, BolsterId, Side, SideframeId, WAGON_DOF, WheelsetId};
+use crate::Side;
+use crate::wagon::WagonParams;
+use crate::wagon::dof::{self, BolsterId, SideframeId, WAGON_DOF, WheelsetId};
 use crate::wagon::elements::stored_energy::linear_j;
 use crate::wagon::frames::FrameOffsets;
 

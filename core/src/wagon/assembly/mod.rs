@@ -38,11 +38,12 @@
 //! simulation keeps it between steps; this function never stores it. Evaluating twice from
 //! the same state gives the same bits.
 
-use super::dof::{self, Body, BolsterId, Side, SideframeId, WAGON_DOF, WheelId, WheelsetId};
+use super::dof::{self, Body, BolsterId, SideframeId, WAGON_DOF, WheelId, WheelsetId};
 use super::elements::{centre_bowl, side_bearing, wedge};
 use super::frames::FrameOffsets;
 use super::joint::Joint;
-use crate::params::WagonParams;
+use crate::Side;
+use crate::wagon::WagonParams;
 
 /// Generalised forces (N on translations, N m on rotations), one per DOF in
 /// [`dof`] order.
@@ -128,7 +129,7 @@ fn bowl_joint(p: &WagonParams, b: BolsterId) -> Joint {
 /// Pure: no allocation, no panics; a NaN in `q`, `v` or the state comes out as NaN forces.
 ///
 /// ```
-/// use railslip_core::params::WagonParams;
+/// use railslip_core::wagon::WagonParams;
 /// use railslip_core::wagon::assembly::{ElementState, element_forces};
 /// use railslip_core::wagon::frames::FrameOffsets;
 /// let p = WagonParams::loaded();

@@ -69,6 +69,14 @@ use crate::{ParamError, ValidRange};
 /// rear, right.
 pub const POINT_DIRECTIONS: [[f64; 2]; 4] = [[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]];
 
+/// The default [`Params::mu`], the wagon's centre-bowl friction coefficient (calibrated:
+/// the low end of the documented dry range 0.2–0.4, docs/parameters.md §1.2). With 0.3 or
+/// 0.4 the bogies' rotation resistance makes the trailing wheelset of each bogie slip on the 240 m curve and the
+/// leading one slip on the 420 m curve, which the paper's §3 and §4.1 rule out; 0.2 gives
+/// both findings (the sweep over 0.2/0.4 × wedge 0.3/0.4 × side-bearer 20/30 kN is in
+/// `railslip report`'s notes).
+pub const CALIBRATED_CENTRE_BOWL_MU: f64 = 0.2;
+
 /// Parameters of one centre bowl.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -88,8 +96,8 @@ pub struct Params {
     /// 107 672.5 N, tare 3 441.25 N: a quarter of the bogie load less the two side bearers'
     /// preloads ([`StaticBasis::centre_bowl_load_n`]).
     pub preload_n: f64,
-    /// Friction coefficient μ of the plate on the bowl (dimensionless), in [0, 1]. Default 0.3
-    /// (docs/parameters.md §1.2, dry 0.2–0.4: the middle).
+    /// Friction coefficient μ of the plate on the bowl (dimensionless), in [0, 1]. Default
+    /// [`CALIBRATED_CENTRE_BOWL_MU`] = 0.2 (docs/parameters.md §1.2, dry 0.2–0.4: the low end, calibrated).
     pub mu: f64,
     /// Tangential (pre-sliding) stiffness of one point `k_t` (N/m), > 0. Default 1e8 N/m
     /// (calibrated: pre-sliding displacement μP/k_t ≈ 0.32 mm loaded, small against the
@@ -162,7 +170,7 @@ impl Params {
             vertical_n_per_m: 2.5e8,
             vertical_n_s_per_m: 4.0e4,
             preload_n: 0.25 * basis.centre_bowl_load_n(side_bearer_preload_n),
-            mu: 0.3,
+            mu: CALIBRATED_CENTRE_BOWL_MU,
             tangential_n_per_m: 1.0e8,
             rim_clearance_m: 3.0e-3,
             rim_stop_n_per_m: 1.0e8,
@@ -278,7 +286,7 @@ impl Params {
             energy += preloaded_compression_j(self.preload_n, self.vertical_n_per_m, u[2]);
             energy += pre_sliding_j(self.tangential_n_per_m, friction);
         }
-        let r = libm::sqrt(d.x_m * d.x_m + d.y_m * d.y_m);
+        let r = crate::numerics::norm2(d.x_m, d.y_m);
         if r > self.rim_clearance_m {
             energy += linear_j(self.rim_stop_n_per_m, r - self.rim_clearance_m);
         }
@@ -288,9 +296,7 @@ impl Params {
     /// The rim-stop force on the car body (N, `[x, y]`) for its horizontal translation
     /// `(x_m, y_m)` relative to the bolster.
     pub fn rim_stop_force_n(&self, x_m: f64, y_m: f64) -> [f64; 2] {
-        // NOTE: √(x² + y²), not `hypot`: the values are far from overflow and underflow, and
-        // libm's scaled `hypot` costs several times as much on the step path.
-        let r = libm::sqrt(x_m * x_m + y_m * y_m);
+        let r = crate::numerics::norm2(x_m, y_m);
         if r > self.rim_clearance_m {
             // r > clearance ≥ 0, so the division is safe.
             let scale = -self.rim_stop_n_per_m * (r - self.rim_clearance_m) / r;
@@ -345,7 +351,11 @@ mod tests {
 
     #[test]
     fn yaw_friction_moment_at_full_sliding_is_mu_w_r() {
-        let p = Params::loaded();
+        // The hand value is worked for μ = 0.3.
+        let p = Params {
+            mu: 0.3,
+            ..Params::loaded()
+        };
         let mut s = State::default();
         let mut out = None;
         // Turn the car body 20 mrad on the bolster in 200 steps: the rim points slip 3.3 mm,

@@ -207,9 +207,7 @@ pub fn return_map_planar(
     capacity_n: f64,
 ) -> PlanarUpdate {
     let trial = state.trial_force_n(stiffness_n_per_m, x_m);
-    // NOTE: √(x² + y²), not `hypot`: the values are far from overflow and underflow, and
-    // libm's scaled `hypot` costs several times as much on the step path.
-    let magnitude = libm::sqrt(trial[0] * trial[0] + trial[1] * trial[1]);
+    let magnitude = crate::numerics::norm2(trial[0], trial[1]);
     if magnitude > capacity_n {
         // magnitude > capacity ≥ 0, so the division is safe.
         let scale = capacity_n / magnitude;

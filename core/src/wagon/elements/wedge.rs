@@ -113,6 +113,11 @@ use core::f64::consts::{FRAC_PI_2, PI};
 /// model, wedge spring vertical 393 046 N/m; §1.2 "≈ 0.39 MN/m each, 2 per side").
 pub const DEFAULT_SPRING_N_PER_M: f64 = 393_046.0;
 
+/// The default [`Params::mu`], the wagon's friction-wedge coefficient (calibrated: the top
+/// of the documented 0.3–0.4 range, docs/parameters.md §1.2): the better-damped bogie warp
+/// halves the leading wheelset's slip events on the 420 m curve against 0.3.
+pub const CALIBRATED_WEDGE_MU: f64 = 0.4;
+
 /// Parameters of one friction wedge.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -123,7 +128,8 @@ pub struct Params {
     /// angle; §1.2 range 32–40°).
     pub angle_rad: f64,
     /// Friction coefficient μ of the column face (dimensionless), in [0, 1] and below
-    /// tan θ. Default 0.35 (docs/parameters.md §1.2, 0.3–0.4 \[L\]; the middle).
+    /// tan θ. Default [`CALIBRATED_WEDGE_MU`] = 0.4 (docs/parameters.md §1.2, 0.3–0.4 \[L\]; the
+    /// top, calibrated).
     pub mu: f64,
     /// Control-spring stiffness `k_w` (N/m), > 0. Default 393 046 N/m (docs/parameters.md §1.1).
     pub spring_n_per_m: f64,
@@ -201,7 +207,7 @@ impl Params {
         let deflection = basis.secondary_deflection_m(spring_nest::DEFAULT_VERTICAL_N_PER_M, k);
         Self {
             angle_rad: 36.3 * PI / 180.0,
-            mu: 0.35,
+            mu: CALIBRATED_WEDGE_MU,
             spring_n_per_m: k,
             spring_preload_n: k * deflection,
             column_stiffness_n_per_m: 5.0e7,
@@ -328,9 +334,7 @@ impl Params {
         }
         let k_t = self.column_stiffness_n_per_m;
         let trial = state.column.trial_force_n(k_t, q);
-        // NOTE: √(x² + y²), not `hypot`: the values are far from overflow and underflow, and
-        // libm's scaled `hypot` costs several times as much on the step path.
-        let magnitude = libm::sqrt(trial[0] * trial[0] + trial[1] * trial[1]);
+        let magnitude = crate::numerics::norm2(trial[0], trial[1]);
         let (friction, column, sliding) = if magnitude > a * (spring + trial[1]) {
             // SOURCE: the closed-form return derived in the module docs.
             let lambda = a * spring / (magnitude - a * trial[1]);
@@ -361,9 +365,11 @@ mod tests {
     }
 
     /// The default wedge with a 20 kN spring load at nominal.
+    /// The hand values of the tests are worked for μ = 0.35, not the calibrated default.
     fn at_20_kn() -> Params {
         Params {
             spring_preload_n: 20_000.0,
+            mu: 0.35,
             ..Params::loaded()
         }
     }
@@ -409,7 +415,11 @@ mod tests {
 
     #[test]
     fn compression_friction_exceeds_extension_friction() {
-        let p = Params::loaded();
+        // The hand ratio is worked for μ = 0.35.
+        let p = Params {
+            mu: 0.35,
+            ..Params::loaded()
+        };
         let [up, down] = p.friction_limits_n(p.spring_preload_n);
         let t = libm::tan(p.angle_rad);
         assert!(rel(up / down, (t + p.mu) / (t - p.mu)) < 1e-12);
@@ -658,6 +668,6 @@ mod tests {
         }
         .validate()
         .unwrap_err();
-        assert!((e.valid.min - libm::atan(0.35)).abs() < 1e-15);
+        assert!((e.valid.min - libm::atan(d.mu)).abs() < 1e-15);
     }
 }

@@ -24,8 +24,8 @@
 //! (wheelsets) = 105 900 kg, 0.09 % below the 106 t (26.5 t × 4 axles) of docs/parameters.md §1.2;
 //! the difference is §1.2's rounding of the car body mass.
 
-use crate::wagon::elements::static_load::{SIDE_BEARERS_PER_BOLSTER, StaticBasis, WEDGES_PER_SIDE};
-use crate::wagon::elements::{centre_bowl, primary, side_bearing, spring_nest, wedge};
+use super::elements::static_load::{SIDE_BEARERS_PER_BOLSTER, StaticBasis, WEDGES_PER_SIDE};
+use super::elements::{centre_bowl, primary, side_bearing, spring_nest, wedge};
 use crate::{ParamError, ValidRange};
 use core::f64::consts::PI;
 
@@ -170,7 +170,7 @@ pub struct GeometryParams {
 /// # Example
 ///
 /// ```
-/// use railslip_core::params::WagonParams;
+/// use railslip_core::wagon::WagonParams;
 /// let p = WagonParams::loaded();
 /// p.validate()?;
 /// assert!((p.total_mass_kg() / 106_000.0 - 1.0).abs() < 0.005);
@@ -210,12 +210,12 @@ pub struct WagonParams {
     /// [`tare`](spring_nest::Params::tare) (docs/parameters.md §1.2).
     pub spring_nest: spring_nest::Params,
     /// One friction wedge (eight alike, two per nest). Default: [`wedge::Params::loaded`] /
-    /// [`tare`](wedge::Params::tare) (docs/parameters.md §1.1, §1.2) with μ =
-    /// [`CALIBRATED_WEDGE_MU`].
+    /// [`tare`](wedge::Params::tare) (docs/parameters.md §1.1, §1.2), whose μ is
+    /// [`CALIBRATED_WEDGE_MU`](wedge::CALIBRATED_WEDGE_MU).
     pub wedge: wedge::Params,
     /// One centre bowl (two alike). Default: [`centre_bowl::Params::loaded`] /
-    /// [`tare`](centre_bowl::Params::tare) (docs/parameters.md §1.2) with μ =
-    /// [`CALIBRATED_CENTRE_BOWL_MU`].
+    /// [`tare`](centre_bowl::Params::tare) (docs/parameters.md §1.2), whose μ is
+    /// [`CALIBRATED_CENTRE_BOWL_MU`](centre_bowl::CALIBRATED_CENTRE_BOWL_MU).
     pub centre_bowl: centre_bowl::Params,
     /// One bolster's pair of side bearers (two pairs alike). Default:
     /// [`side_bearing::Params::default`] (docs/parameters.md §1.2), loaded and tare.
@@ -278,19 +278,6 @@ impl GeometryParams {
     };
 }
 
-/// Centre-bowl friction coefficient of the default wagon (calibrated: the low end of the
-/// documented dry range 0.2–0.4, docs/parameters.md §1.2). With 0.3 or 0.4 the bogies' rotation
-/// resistance makes the trailing wheelset of each bogie slip on the 240 m curve and the
-/// leading one slip on the 420 m curve, which the paper's §3 and §4.1 rule out; 0.2 gives
-/// both findings (the sweep over 0.2/0.4 × wedge 0.3/0.4 × side-bearer 20/30 kN is in
-/// `railslip report`'s notes).
-pub const CALIBRATED_CENTRE_BOWL_MU: f64 = 0.2;
-
-/// Friction-wedge coefficient of the default wagon (calibrated: the top of the documented
-/// 0.3–0.4 range, docs/parameters.md §1.2): the better-damped bogie warp halves the leading
-/// wheelset's slip events on the 420 m curve against 0.3.
-pub const CALIBRATED_WEDGE_MU: f64 = 0.4;
-
 impl WagonParams {
     /// The loaded wagon, 105.9 t (see the field docs for every value's source).
     pub fn loaded() -> Self {
@@ -339,14 +326,11 @@ impl WagonParams {
             geometry: GeometryParams::DEFAULT,
             primary: primary::Params::default(),
             spring_nest: spring_nest::Params::for_basis(basis),
-            wedge: wedge::Params {
-                mu: CALIBRATED_WEDGE_MU,
-                ..wedge::Params::for_basis(basis)
-            },
-            centre_bowl: centre_bowl::Params {
-                mu: CALIBRATED_CENTRE_BOWL_MU,
-                ..centre_bowl::Params::for_basis(basis, side_bearing::Params::default().preload_n)
-            },
+            wedge: wedge::Params::for_basis(basis),
+            centre_bowl: centre_bowl::Params::for_basis(
+                basis,
+                side_bearing::Params::default().preload_n,
+            ),
             side_bearing: side_bearing::Params::default(),
         }
     }
@@ -568,23 +552,17 @@ mod tests {
     fn masses_match_the_elements_static_basis() {
         assert_eq!(WagonParams::loaded().static_basis(), StaticBasis::LOADED);
         assert_eq!(WagonParams::tare().static_basis(), StaticBasis::TARE);
-        // The element sets are the elements' own loaded and tare defaults, with the
-        // calibrated friction coefficients.
+        // The element sets are the elements' own loaded and tare defaults, the calibrated
+        // friction coefficients among them.
         let (l, t) = (WagonParams::loaded(), WagonParams::tare());
         assert_eq!(l.spring_nest, spring_nest::Params::loaded());
         assert_eq!(t.spring_nest, spring_nest::Params::tare());
-        let wedge = |p: wedge::Params| wedge::Params {
-            mu: CALIBRATED_WEDGE_MU,
-            ..p
-        };
-        let bowl = |p: centre_bowl::Params| centre_bowl::Params {
-            mu: CALIBRATED_CENTRE_BOWL_MU,
-            ..p
-        };
-        assert_eq!(l.wedge, wedge(wedge::Params::loaded()));
-        assert_eq!(t.wedge, wedge(wedge::Params::tare()));
-        assert_eq!(l.centre_bowl, bowl(centre_bowl::Params::loaded()));
-        assert_eq!(t.centre_bowl, bowl(centre_bowl::Params::tare()));
+        assert_eq!(l.wedge, wedge::Params::loaded());
+        assert_eq!(t.wedge, wedge::Params::tare());
+        assert_eq!(l.centre_bowl, centre_bowl::Params::loaded());
+        assert_eq!(t.centre_bowl, centre_bowl::Params::tare());
+        assert_eq!(l.wedge.mu, 0.4);
+        assert_eq!(l.centre_bowl.mu, 0.2);
         assert_eq!(t.side_bearing, side_bearing::Params::tare());
         assert_eq!(l.primary, primary::Params::default());
         for p in [WagonParams::loaded(), WagonParams::tare()] {

@@ -11,11 +11,11 @@
 //! is outside Hertz theory. Its lateral relative curvature is floored at
 //! [`MIN_LATERAL_RELATIVE_PER_M`], which keeps the ellipse finite and long laterally.
 
-use super::output::{FLANGE, TREAD};
+use super::hertz::{Curvatures, Elastic, HertzContact};
+use super::kalker::KalkerCoefficients;
+use super::table::{ContactPoint, ContactTable, FLANGE, LEN, TREAD};
 use crate::ParamError;
-use crate::contact::hertz::{Curvatures, Elastic, HertzContact};
-use crate::contact::kalker::KalkerCoefficients;
-use crate::contact::table::{ContactPoint, ContactTable, LEN, Side};
+use crate::Side;
 
 /// Floor on the lateral relative curvature B = ½(κ_wheel + κ_rail), 1/m: the conformity of
 /// a 2 m relative radius. Calibrated: below it Hertz's half-space assumption fails anyway,

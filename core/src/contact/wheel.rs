@@ -24,7 +24,7 @@
 //! s = y_w + r₀·(φᵢ − φᵢ,static) − (u_head − u_head,static): the table's shift is the
 //! wheel's lateral position at the contact level, r₀ below the axle, which the wheel's roll
 //! moves. The static rail values and rolls are the reference the equilibrium sits on
-//! (`equilibrium.rs`). Each present point p adds its own gap:
+//! (`crate::sim`'s static equilibrium). Each present point p adds its own gap:
 //! δv,p = Δᵢ − gap_p, normal penetration δn,p = δv,p·cos γ_p, and N_p = (δn,p/G_p)^{3/2}
 //! (Hertz). Evaluating each wheel at its own rail's relative shift, with the rigid pose of
 //! that shift, is exact when both rails move alike and first-order otherwise.
@@ -55,12 +55,15 @@
 //! [`SaturationRule`] says (`crate::contact::equivalent`). The wheel's reported tangential
 //! force is the points' forces resolved into the track frame and summed.
 
-use super::contact_laws::{ContactLaws, PointLaw};
-use super::output::{FLANGE, PointOutput, TREAD, WheelOutput};
-use crate::contact::equivalent::{self, PointLinear, SaturationRule};
-use crate::contact::kalker::{self, CreepForces, Creepage};
-use crate::contact::stick_slip::{Adhesion, FrictionLaw, StickSlipState, TangentialForce};
-use crate::contact::table::{ContactGeometry, ContactPoint, ContactTable, Side, WheelsetPose};
+use super::equivalent::{self, PointLinear, SaturationRule};
+use super::hertz;
+use super::kalker::{self, CreepForces, Creepage};
+use super::node_laws::{ContactLaws, PointLaw};
+use super::output::{PointOutput, WheelOutput};
+use super::stick_slip::{Adhesion, FrictionLaw, StickSlipState, TangentialForce};
+use super::table::{ContactGeometry, ContactPoint, ContactTable, FLANGE, TREAD, WheelsetPose};
+use crate::Side;
+use crate::numerics::norm2;
 use crate::track::{RailContactPoint, RailLoad};
 
 /// The rail under one wheel, in the wagon's frame (y left, z up).
@@ -152,7 +155,7 @@ pub struct ContactConditions {
     pub gamma_h_s: f64,
     /// How far below the axle a wheel's roll turns its contact point, m: the roll away from
     /// the static roll moves the point sideways by this times the roll
-    /// (`wheel_contact::shift_m`). r₀ in the step; 0 in the statics, whose equilibrium roll
+    /// ([`shift_m`]). r₀ in the step; 0 in the statics, whose equilibrium roll
     /// is the reference.
     pub roll_shift_radius_m: f64,
 }
@@ -169,7 +172,7 @@ pub struct StaticContact {
     /// Contact position on the wheel profile at zero shift, m (for the lateral arm).
     pub wheel_y_m: f64,
     /// The wheel's roll at the static equilibrium, rad: the reference of the roll's
-    /// sideways move of the contact (`wheel_contact::shift_m`).
+    /// sideways move of the contact ([`shift_m`]).
     pub wheel_roll_rad: f64,
 }
 
@@ -235,25 +238,46 @@ impl TableLookup {
     }
 }
 
-/// Evaluates one wheel at its looked-up geometry (`lookup`, from [`shift_m`] of the same
-/// `wheel`, `rail` and `stat`). `friction` holds the tread and flange points' states (under
-/// [`SaturationRule::Wheel`] the tread slot holds the wheel's) and is advanced. See the
-/// module docs for the equations.
-#[allow(clippy::too_many_arguments)]
+/// One wheel's inputs to [`evaluate`]: its looked-up geometry (`lookup`, from [`shift_m`]
+/// of the same `wheel`, `rail` and `stat`), the motions, the step's conditions and the
+/// friction law with its saturation rule.
+#[derive(Debug, Clone, Copy)]
+pub struct WheelInput<'a> {
+    /// The table and the laws at the wheel's shift.
+    pub lookup: &'a TableLookup,
+    /// The wheel's and wheelset's predicted motion.
+    pub wheel: &'a WheelMotion,
+    /// The rail under the wheel.
+    pub rail: &'a RailMotion,
+    /// The step's running conditions.
+    pub cond: &'a ContactConditions,
+    /// The wheel's static reference.
+    pub stat: &'a StaticContact,
+    /// The friction law in force.
+    pub law: &'a FrictionLaw,
+    /// Whether friction meets each point or the wheel as one contact.
+    pub rule: SaturationRule,
+}
+
+/// Evaluates one wheel (`input`). `friction` holds the tread and flange points' states
+/// (under [`SaturationRule::Wheel`] the tread slot holds the wheel's) and is advanced, as
+/// is `lateral_prev_n`, the points' last linear lateral forces. See the module docs for the
+/// equations.
 pub fn evaluate(
-    lookup: &TableLookup,
-    wheel: &WheelMotion,
-    rail: &RailMotion,
-    cond: &ContactConditions,
-    stat: &StaticContact,
-    (law, rule): (&FrictionLaw, SaturationRule),
+    input: &WheelInput<'_>,
     friction: &mut [StickSlipState; 2],
     lateral_prev_n: &mut [f64; 2],
 ) -> WheelForces {
-    let sigma = match wheel.side {
-        Side::Left => 1.0,
-        Side::Right => -1.0,
-    };
+    let WheelInput {
+        lookup,
+        wheel,
+        rail,
+        cond,
+        stat,
+        law,
+        rule,
+    } = *input;
+    let sigma = wheel.side.sign();
     let TableLookup {
         shift_m,
         geometry,
@@ -278,19 +302,15 @@ pub fn evaluate(
         let approach_m = stat.approach_m + rigid_height_m - wheel_height_m
             + (rail_up_m - stat.rail_vertical_m)
             - p.gap_m;
-        kin[slot] = Some(point_kinematics(
-            &p,
-            &laws[slot],
+        let at = PointInput {
+            point: &p,
+            law: &laws[slot],
             approach_m,
-            wheel,
-            rail,
             rail_up_mps,
-            cond,
-            stat,
             sigma,
             head_offset_m,
-            &mut lateral_prev_n[slot],
-        ));
+        };
+        kin[slot] = Some(point_kinematics(input, &at, &mut lateral_prev_n[slot]));
     }
 
     // Stage 2: friction, per point or for the wheel as one contact.
@@ -403,32 +423,45 @@ struct PointKinematics {
     wheel_y_m: f64,
 }
 
-#[allow(clippy::too_many_arguments)]
-fn point_kinematics(
-    p: &ContactPoint,
-    law_p: &PointLaw,
+/// One present point of a wheel: what [`point_kinematics`] needs beyond the wheel's
+/// [`WheelInput`].
+struct PointInput<'a> {
+    point: &'a ContactPoint,
+    law: &'a PointLaw,
+    /// The point's vertical approach δv,p, m.
     approach_m: f64,
-    wheel: &WheelMotion,
-    rail: &RailMotion,
+    /// The rail's upward velocity at the point (centre and torsion), m/s.
     rail_up_mps: f64,
-    cond: &ContactConditions,
-    stat: &StaticContact,
+    /// σ: +1 for the left wheel, −1 for the right.
     sigma: f64,
+    /// The point's offset on the head from the rail centreline, wagon frame, m.
     head_offset_m: f64,
+}
+
+fn point_kinematics(
+    input: &WheelInput<'_>,
+    at: &PointInput<'_>,
     lateral_prev_n: &mut f64,
 ) -> PointKinematics {
+    let WheelInput {
+        wheel,
+        rail,
+        cond,
+        stat,
+        ..
+    } = *input;
+    let PointInput {
+        point: p,
+        law: law_p,
+        approach_m,
+        rail_up_mps,
+        sigma,
+        head_offset_m,
+    } = *at;
     let gamma = p.contact_angle_rad;
     let (sin_g, cos_g) = libm::sincos(gamma);
     let penetration_m = approach_m * cos_g;
-    // SOURCE: Hertz, N = (δ/G)^{3/2} (Johnson 1985, §4.2); compression only. The ellipse
-    // grows as N^{1/3} = (δ/G)^{1/2}: the square root taken here, so no cube root.
-    let (normal_n, n13) = if penetration_m > 0.0 {
-        let x = penetration_m / law_p.approach_m_per_n23;
-        let root = libm::sqrt(x);
-        (x * root, root)
-    } else {
-        (0.0, 0.0)
-    };
+    let (normal_n, n13) = hertz::normal_load(penetration_m, law_p.approach_m_per_n23);
     let (v, inv_v) = (cond.speed_mps, cond.inverse_speed_s_per_m);
     let r_p = p.rolling_radius_m;
     let b_p = cond.half_contact_spacing_m + (p.wheel_y_m - stat.wheel_y_m);
@@ -456,10 +489,7 @@ fn point_kinematics(
         let linear =
             kalker::linear_forces(&law_p.kalker, cond.shear_modulus_pa, a_m, b_m, creepage);
         *lateral_prev_n = linear.fy_n;
-        let (cx, cy) = (creepage.longitudinal, creepage.lateral);
-        // NOTE: √(x² + y²), not `hypot`: the values are far from overflow and underflow, and
-        // libm's scaled `hypot` costs several times as much on the step path.
-        (linear, v * libm::sqrt(cx * cx + cy * cy))
+        (linear, v * norm2(creepage.longitudinal, creepage.lateral))
     } else {
         *lateral_prev_n = 0.0;
         (CreepForces::ZERO, 0.0)
