@@ -280,6 +280,44 @@ fn more_modes_run_at_a_smaller_step_and_are_refused_at_the_default() {
     assert!((s["sim_s"].as_f64().unwrap() - 0.02).abs() < 1e-12);
 }
 
+/// The longer window runs, and a window the binary does not build, or one with fewer
+/// modes than bays, is refused at `window_bays` with its line.
+#[test]
+fn the_track_window_is_a_scenario_key() {
+    let dir = scratch("window");
+    let file = dir.join("w.toml");
+    let out = dir.join("out");
+    for (text, says) in [
+        ("window_bays = 45\n", "not a built window"),
+        (
+            "modes = 32\nstep_s = 1e-4\nwindow_bays = 60\n",
+            "one mode per bay",
+        ),
+    ] {
+        std::fs::write(&file, text).unwrap();
+        let err = railslip_rejects(&[
+            "run",
+            file.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(err.contains("window_bays") && err.contains(says), "{err}");
+        assert!(err.contains("w.toml:"), "names the file and line: {err}");
+        assert!(!out.exists());
+    }
+    std::fs::write(&file, "window_bays = 60\n").unwrap();
+    let s = railslip_json(&[
+        "run",
+        file.to_str().unwrap(),
+        "--steps",
+        "100",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(s["steps"], 100);
+    assert_eq!(s["start"]["kind"], "equilibrium");
+}
+
 #[test]
 fn an_unwritable_output_directory_is_a_clear_error() {
     let out = railslip(&[

@@ -1,5 +1,5 @@
-//! `railslip converge`: the convergence study of a scenario over modes × time steps
-//! ([`crate::converge`]).
+//! `railslip converge`: the convergence study of a scenario over modes × time steps ×
+//! track windows ([`crate::converge`]).
 
 use std::path::PathBuf;
 
@@ -27,6 +27,10 @@ pub struct ConvergeArgs {
         default_value = "1e-4,5e-5,2.5e-5"
     )]
     pub steps_s: Vec<f64>,
+    /// Track windows, sleeper bays, comma-separated (30 or 60; 60 runs only with at least
+    /// 64 modes).
+    #[arg(long = "window-bays", value_delimiter = ',', default_value = "30")]
+    pub window_bays: Vec<usize>,
     /// Write convergence.txt, convergence.json and convergence.svg|png here.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -55,13 +59,29 @@ pub fn run(args: &ConvergeArgs, json: bool) -> Result<(), HostError> {
     if args.modes.contains(&0) {
         return Err(usage("--modes must be positive".into()));
     }
+    if let Some(b) = args
+        .window_bays
+        .iter()
+        .find(|b| !crate::plant::WINDOW_BAY_COUNTS.contains(b))
+    {
+        return Err(usage(format!(
+            "--window-bays {b} is not a built window; use {:?}",
+            crate::plant::WINDOW_BAY_COUNTS
+        )));
+    }
     let jobs = match args.jobs {
         Some(0) => return Err(usage("--jobs must be at least 1".into())),
         Some(j) => j,
         None => std::thread::available_parallelism().map_or(1, std::num::NonZero::get),
     };
     let scenario = Scenario::resolve(&args.scenario)?;
-    let study = study(&scenario, &args.modes, &args.steps_s, jobs)?;
+    let study = study(
+        &scenario,
+        &args.modes,
+        &args.steps_s,
+        &args.window_bays,
+        jobs,
+    )?;
     if let Some(out) = &args.out {
         let staging = Staging::create(out)?;
         let written = write_study(&study, staging.path());

@@ -1,5 +1,5 @@
 //! The convergence study: one scenario run at several resolutions (modes per rail field ×
-//! time step), every per-wheel quantity `run` reports compared between each resolution and
+//! time step × track window), every per-wheel quantity `run` reports compared between each resolution and
 //! its refinements, and each resolution marked converged or not against stated tolerances.
 //!
 //! Data flow: [`Scenario`] → one [`Scenario::with`] per [`Resolution`] → [`simulate`] (in
@@ -7,12 +7,16 @@
 //!
 //! # Refinements and verdicts
 //!
-//! The refinements of (M, h) are (2M, h), more modes at the same step — or (2M, h/2) where
-//! the stability check refuses 2M at h — and (M, h/2), the same modes at half the step,
-//! where the grid holds them. A resolution is **converged** when it has at least one refinement and every
-//! quantity of every wheel agrees with each of its refinements within [`Tolerances`]. The
+//! The refinements of (M, h, B) (B sleeper bays in the window) are (2M, h, B), more modes at
+//! the same step — or (2M, h/2, B) where the stability check refuses 2M at h — (M, h/2, B),
+//! the same modes at half the step, and (2M, h, 2B), twice the window with the same modes
+//! per bay (at h/2 where 2M needs it), where the grid holds them. A resolution is **converged**
+//! when it has a step refinement and a spatial one (modes or window), and every quantity of
+//! every wheel agrees with each of its refinements within [`Tolerances`]. A resolution at
+//! the top of the grid in modes or step is never converged: nothing checked it there. The
 //! **recommended** resolution is the converged one of least cost, cost ∝ M/h (the step is
-//! linear in the modes, and the steps per run are 1/h).
+//! linear in the modes, and the steps per run are 1/h; the window adds sleepers, whose
+//! cost is small next to the modes').
 //!
 //! # Tolerances (fixed here, before any study is read)
 //!
@@ -47,6 +51,8 @@ pub struct Resolution {
     pub modes: usize,
     /// Time step, s.
     pub step_s: f64,
+    /// Sleeper bays in the track window.
+    pub window_bays: usize,
 }
 
 impl Resolution {
@@ -55,9 +61,13 @@ impl Resolution {
         self.modes as f64 / self.step_s
     }
 
-    /// `32@1e-4`.
+    /// `32@1e-4`, with `/60b` for a window other than the default.
     pub fn label(&self) -> String {
-        format!("{}@{:e}", self.modes, self.step_s)
+        if self.window_bays == crate::plant::WINDOW_BAYS {
+            format!("{}@{:e}", self.modes, self.step_s)
+        } else {
+            format!("{}@{:e}/{}b", self.modes, self.step_s, self.window_bays)
+        }
     }
 }
 
@@ -202,7 +212,7 @@ pub struct Point {
     pub resolution: Resolution,
     /// The run's summary, or why the resolution was refused or failed.
     pub outcome: Result<Summary, String>,
-    /// The track's own measures at this mode count.
+    /// The track's own measures at this mode count and window.
     pub track: Option<TrackMeasures>,
 }
 
@@ -230,7 +240,7 @@ pub struct Comparison {
     pub coarse: Resolution,
     /// The refinement.
     pub fine: Resolution,
-    /// `modes` (2M, h) or `step` (M, h/2).
+    /// `modes` (2M, h), `step` (M, h/2) or `window` (2M, h, 2B).
     pub refines: &'static str,
     /// Every value that does not agree.
     pub disagreements: Vec<Difference>,
@@ -255,7 +265,9 @@ pub struct Study {
     pub recommended: Option<Resolution>,
 }
 
-/// Runs `scenario` at every resolution of `modes` × `steps_s` on `jobs` threads.
+/// Runs `scenario` at every resolution of `modes` × `steps_s` × `windows` (sleeper bays)
+/// on `jobs` threads. A window needs at least as many modes as bays: combinations with
+/// fewer are left out of the grid.
 ///
 /// A resolution the scenario refuses (an unsupported mode count, a step above the
 /// stability limit) is kept as a point with its reason, never an error of the study.
@@ -267,26 +279,41 @@ pub fn study(
     scenario: &Scenario,
     modes: &[usize],
     steps_s: &[f64],
+    windows: &[usize],
     jobs: usize,
 ) -> Result<Study, HostError> {
-    if modes.is_empty() || steps_s.is_empty() {
+    if modes.is_empty() || steps_s.is_empty() || windows.is_empty() {
         return Err(HostError::Usage(
-            "converge: --modes and --step-s need at least one value each".into(),
+            "converge: --modes, --step-s and --window-bays need at least one value each".into(),
         ));
     }
     let mut grid = Vec::new();
-    for &m in modes {
-        for &h in steps_s {
-            grid.push(Resolution {
-                modes: m,
-                step_s: h,
-            });
+    for &b in windows {
+        for &m in modes.iter().filter(|&&m| m >= b) {
+            for &h in steps_s {
+                grid.push(Resolution {
+                    modes: m,
+                    step_s: h,
+                    window_bays: b,
+                });
+            }
         }
     }
+    if grid.is_empty() {
+        return Err(HostError::Usage(
+            "converge: no mode count of --modes has as many modes as --window-bays has bays".into(),
+        ));
+    }
     let params = scenario.params.track;
-    let mut track_by_modes = Vec::new();
-    for &m in modes {
-        track_by_modes.push((m, track_measures(m, params).ok()));
+    let mut track_by_size = Vec::new();
+    for r in &grid {
+        if !track_by_size
+            .iter()
+            .any(|(m, b, _)| (*m, *b) == (r.modes, r.window_bays))
+        {
+            let t = track_measures(r.modes, r.window_bays, params).ok();
+            track_by_size.push((r.modes, r.window_bays, t));
+        }
     }
     let runs = parallel::try_map(&grid, jobs, |r| Ok::<_, HostError>(run_at(scenario, *r)))?;
     let points: Vec<Point> = grid
@@ -295,10 +322,10 @@ pub fn study(
         .map(|(r, outcome)| Point {
             resolution: *r,
             outcome,
-            track: track_by_modes
+            track: track_by_size
                 .iter()
-                .find(|(m, _)| *m == r.modes)
-                .and_then(|(_, t)| *t),
+                .find(|(m, b, _)| (*m, *b) == (r.modes, r.window_bays))
+                .and_then(|(_, _, t)| *t),
         })
         .collect();
     Ok(assess(scenario.name.clone(), points))
@@ -308,6 +335,7 @@ pub fn study(
 fn run_at(scenario: &Scenario, r: Resolution) -> Result<Summary, String> {
     let s = scenario
         .with("modes", &r.modes.to_string())
+        .and_then(|s| s.with("window_bays", &r.window_bays.to_string()))
         .and_then(|s| s.with("step_s", &format!("{:e}", r.step_s)))
         .map_err(|e| e.to_string())?;
     simulate(&s, RunOptions::default(), &mut |_| {})
@@ -317,38 +345,49 @@ fn run_at(scenario: &Scenario, r: Resolution) -> Result<Summary, String> {
 
 /// Comparisons, verdicts and the recommendation of a set of points (module doc).
 pub fn assess(scenario: String, points: Vec<Point>) -> Study {
-    let find = |m: usize, h: f64| {
-        points
-            .iter()
-            .position(|p| p.resolution.modes == m && (p.resolution.step_s / h - 1.0).abs() < 1e-9)
+    let find = |m: usize, h: f64, b: usize| {
+        points.iter().position(|p| {
+            p.resolution.modes == m
+                && p.resolution.window_bays == b
+                && (p.resolution.step_s / h - 1.0).abs() < 1e-9
+        })
     };
     let mut comparisons = Vec::new();
     let mut converged = vec![false; points.len()];
     for (i, p) in points.iter().enumerate() {
         let Ok(coarse) = &p.outcome else { continue };
         let r = p.resolution;
-        let mut any = false;
+        let (mut in_step, mut in_space) = (false, false);
         let mut all_agree = true;
         let ran = |j: &usize| points[*j].outcome.is_ok();
         // NOTE: where twice the modes cannot run at this step (the Hertz contact's limit
         // falls as 1/√M), the modes refinement is taken at half the step.
-        let more_modes = find(2 * r.modes, r.step_s)
+        let b = r.window_bays;
+        let more_modes = find(2 * r.modes, r.step_s, b)
             .filter(ran)
-            .or_else(|| find(2 * r.modes, 0.5 * r.step_s).filter(ran));
+            .or_else(|| find(2 * r.modes, 0.5 * r.step_s, b).filter(ran));
+        let longer = find(2 * r.modes, r.step_s, 2 * b)
+            .filter(ran)
+            .or_else(|| find(2 * r.modes, 0.5 * r.step_s, 2 * b).filter(ran));
         for (refines, fine_at) in [
             ("modes", more_modes),
-            ("step", find(r.modes, 0.5 * r.step_s).filter(ran)),
+            ("step", find(r.modes, 0.5 * r.step_s, b).filter(ran)),
+            ("window", longer),
         ] {
             let Some(j) = fine_at else { continue };
             let Ok(fine) = &points[j].outcome else {
                 continue;
             };
             let c = compare(r, points[j].resolution, refines, coarse, fine);
-            any = true;
+            if refines == "step" {
+                in_step = true;
+            } else {
+                in_space = true;
+            }
             all_agree &= c.disagreements.is_empty();
             comparisons.push(c);
         }
-        converged[i] = any && all_agree;
+        converged[i] = in_step && in_space && all_agree;
     }
     let recommended = points
         .iter()
@@ -532,7 +571,11 @@ mod tests {
 
     fn point(modes: usize, step_s: f64, f: Option<f64>, slip: f64) -> Point {
         Point {
-            resolution: Resolution { modes, step_s },
+            resolution: Resolution {
+                modes,
+                step_s,
+                window_bays: crate::plant::WINDOW_BAYS,
+            },
             outcome: Ok(Summary {
                 scenario: "t".into(),
                 speed_m_s: 13.9,
@@ -548,6 +591,50 @@ mod tests {
             }),
             track: None,
         }
+    }
+
+    /// The window refinement: twice the window at twice the modes (the same modes per
+    /// bay) is a refinement like the others, and a disagreement there unconverges.
+    #[test]
+    fn a_longer_window_is_a_refinement() {
+        let at = |modes, window_bays, slip| {
+            let mut p = point(modes, 5e-5, Some(20.28), slip);
+            p.resolution.window_bays = window_bays;
+            p
+        };
+        let mut half_step = at(128, 30, 123.0);
+        half_step.resolution.step_s = 2.5e-5;
+        let agreeing = assess(
+            "t".into(),
+            vec![
+                at(128, 30, 123.0),
+                at(256, 30, 123.1),
+                at(256, 60, 123.2),
+                half_step.clone(),
+            ],
+        );
+        assert!(agreeing.converged[0]);
+        assert!(
+            agreeing
+                .comparisons
+                .iter()
+                .any(|c| c.refines == "window" && c.fine.window_bays == 60)
+        );
+        // 128 over 30 bays against 256 over 60: slip distance moves 4 %.
+        let moved = assess(
+            "t".into(),
+            vec![
+                at(128, 30, 123.0),
+                at(256, 30, 123.1),
+                at(256, 60, 128.0),
+                half_step.clone(),
+            ],
+        );
+        assert!(!moved.converged[0]);
+        // Without a step refinement nothing is converged, however well the modes agree.
+        let no_step = assess("t".into(), vec![at(128, 30, 123.0), at(256, 30, 123.0)]);
+        assert!(!no_step.converged[0] && !no_step.converged[1]);
+        assert_eq!(at(256, 60, 1.0).resolution.label(), "256@5e-5/60b");
     }
 
     /// The tolerance rule: relative or absolute, whichever is looser.
@@ -598,7 +685,8 @@ mod tests {
             s.recommended,
             Some(Resolution {
                 modes: 64,
-                step_s: 1e-4
+                step_s: 1e-4,
+                window_bays: crate::plant::WINDOW_BAYS,
             })
         );
     }

@@ -8,13 +8,12 @@
 //! - The vertical **pinned-pinned frequency**: the rail's bending wave with nodes at the
 //!   sleepers, which only a mode set of more than two modes per bay carries.
 //!
-//! Both on the simulation's window of [`WINDOW_BAYS`] bays.
+//! Both on the simulation's window of the resolution's bays.
 
 use railslip_core::track::TrackParams;
 use serde::Serialize;
 
 use crate::HostError;
-use crate::plant::WINDOW_BAYS;
 use crate::track_analysis::{self as ta, Direction, Position};
 
 /// The point load of the deflection difference, N: about the paper wagon's static wheel
@@ -26,19 +25,26 @@ pub const DEFLECTION_LOAD_N: f64 = 130_000.0;
 pub struct TrackMeasures {
     /// Modes per field.
     pub modes: usize,
+    /// Sleeper bays in the window.
+    pub window_bays: usize,
     /// Mid-span minus sleeper static deflection under [`DEFLECTION_LOAD_N`], m.
     pub deflection_difference_m: f64,
     /// Vertical pinned-pinned frequency, Hz (`None`: the mode set has none).
     pub pinned_pinned_hz: Option<f64>,
 }
 
-/// The measures of `modes` modes per field over the simulation's window with `params`.
+/// The measures of `modes` modes per field over a window of `window_bays` bays with
+/// `params`.
 ///
 /// # Errors
 ///
-/// [`HostError::Usage`] for a mode count the analysis does not build.
-pub fn track_measures(modes: usize, params: TrackParams) -> Result<TrackMeasures, HostError> {
-    let model = ta::build_model(modes, WINDOW_BAYS, params)?;
+/// [`HostError::Usage`] for a size the analysis does not build.
+pub fn track_measures(
+    modes: usize,
+    window_bays: usize,
+    params: TrackParams,
+) -> Result<TrackMeasures, HostError> {
+    let model = ta::build_model(modes, window_bays, params)?;
     let at = |p: Position| {
         let xi = p.window_coordinate_m(&model);
         ta::static_deflection(&model, Direction::Vertical, xi, DEFLECTION_LOAD_N)
@@ -49,6 +55,7 @@ pub fn track_measures(modes: usize, params: TrackParams) -> Result<TrackMeasures
     let pinned = ta::pinned_pinned(&model, Direction::Vertical, &natural).map(|p| p.frequency_hz);
     Ok(TrackMeasures {
         modes,
+        window_bays,
         deflection_difference_m: difference,
         pinned_pinned_hz: pinned,
     })

@@ -14,8 +14,20 @@ use railslip_core::sim::{
 /// at 128 and 5.0e-5 s at 256; a larger step is refused with the largest stable `step_s`.
 pub const MODE_COUNTS: [usize; 4] = [32, 64, 128, 256];
 
-/// Sleeper bays in the track window of every built size (29 sleepers).
+/// Sleeper bays in the track window by default (29 sleepers): the window of every mode
+/// count in [`MODE_COUNTS`].
 pub const WINDOW_BAYS: usize = 30;
+
+/// Window lengths the host builds, in sleeper bays. The longer window is built for the
+/// mode counts that keep at least one mode per bay (64, 128 and 256): with twice the
+/// modes, it has the default window's modes per bay, so the two differ only in how much
+/// track is modelled around the wagon (the convergence study's window refinement).
+pub const WINDOW_BAY_COUNTS: [usize; 2] = [WINDOW_BAYS, 2 * WINDOW_BAYS];
+
+/// Whether `modes` × `window_bays` is a built size.
+pub fn is_built(modes: usize, window_bays: usize) -> bool {
+    MODE_COUNTS.contains(&modes) && WINDOW_BAY_COUNTS.contains(&window_bays) && modes >= window_bays
+}
 
 /// A running simulation, whatever its size.
 pub trait Plant: Send {
@@ -104,27 +116,34 @@ impl<const M: usize, const S: usize> Plant for Simulation<M, S> {
     }
 }
 
-/// Builds a boxed plant with `modes` modes per field (one of [`MODE_COUNTS`]).
+/// Builds a boxed plant with `modes` modes per field over a window of `window_bays`
+/// sleeper bays ([`is_built`]).
 ///
 /// # Errors
 ///
-/// [`ConfigError`] from [`Simulation::new`]; `None` if `modes` is not a built size.
+/// [`ConfigError`] from [`Simulation::new`]; `None` if the size is not built.
 pub fn build(
     modes: usize,
+    window_bays: usize,
     params: SimParams,
     table: &ContactTable,
 ) -> Option<Result<Box<dyn Plant>, ConfigError>> {
-    fn boxed<const M: usize>(
+    fn boxed<const M: usize, const S: usize>(
         p: SimParams,
         t: &ContactTable,
     ) -> Result<Box<dyn Plant>, ConfigError> {
-        Ok(Box::new(Simulation::<M, { WINDOW_BAYS - 1 }>::new(p, t)?))
+        Ok(Box::new(Simulation::<M, S>::new(p, t)?))
     }
-    Some(match modes {
-        32 => boxed::<32>(params, table),
-        64 => boxed::<64>(params, table),
-        128 => boxed::<128>(params, table),
-        256 => boxed::<256>(params, table),
+    const SHORT: usize = WINDOW_BAYS - 1;
+    const LONG: usize = 2 * WINDOW_BAYS - 1;
+    Some(match (modes, window_bays) {
+        (32, WINDOW_BAYS) => boxed::<32, SHORT>(params, table),
+        (64, WINDOW_BAYS) => boxed::<64, SHORT>(params, table),
+        (128, WINDOW_BAYS) => boxed::<128, SHORT>(params, table),
+        (256, WINDOW_BAYS) => boxed::<256, SHORT>(params, table),
+        (64, 60) => boxed::<64, LONG>(params, table),
+        (128, 60) => boxed::<128, LONG>(params, table),
+        (256, 60) => boxed::<256, LONG>(params, table),
         _ => return None,
     })
 }

@@ -38,9 +38,6 @@ const WINDOW_KEYS: &[&str] = &[
     "model.wagon.geometry.half_wheelbase_m",
 ];
 
-/// Sleeper bays in the simulation's track window (every size: 29 sleepers).
-pub const WINDOW_BAYS: usize = crate::plant::WINDOW_BAYS;
-
 /// An error about `key`, at the key the user wrote: `key` itself when written, else the
 /// first written key that sets its bound ([`BOUND_BY`]), else `key` without a line.
 pub fn blame(s: &Scenario, key: &str, message: String) -> ScenarioError {
@@ -98,11 +95,21 @@ pub fn before_build(s: &Scenario) -> Option<ScenarioError> {
     if let Err(e) = p.track.validate() {
         return Some(blame(s, &key_for(s, e.name), e.to_string()));
     }
+    let (modes, bays) = (s.spec.modes, s.spec.window_bays);
+    if !crate::plant::is_built(modes, bays) {
+        return Some(s.error_at(
+            "window_bays",
+            format!(
+                "a window of {bays} bays needs at least one mode per bay: modes = {modes} is \
+                 fewer"
+            ),
+        ));
+    }
     let jump = p.track.window.jump_bays;
-    if !(1..WINDOW_BAYS).contains(&jump) {
+    if !(1..bays).contains(&jump) {
         let e = TrackError::JumpBays {
             jump_bays: jump,
-            bays: WINDOW_BAYS,
+            bays,
         };
         return Some(blame(s, "model.track.window.jump_bays", e.to_string()));
     }

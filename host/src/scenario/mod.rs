@@ -401,16 +401,23 @@ impl Scenario {
 
     /// The simulation itself at a size known at compile time (`M` modes per field, the
     /// window of [`plant::WINDOW_BAYS`]), for analyses that need more than the [`Plant`]
-    /// trait (the linearisation of `railslip modes`). `M` must be the scenario's `modes`.
+    /// trait (the linearisation of `railslip modes`). `M` must be the scenario's `modes`,
+    /// and the scenario's window the default one.
     ///
     /// # Errors
     ///
-    /// As [`Scenario::build`]; `modes` when `M` is not the scenario's mode count.
+    /// As [`Scenario::build`]; `modes` when `M` is not the scenario's mode count,
+    /// `window_bays` for another window.
     pub fn simulation<const M: usize>(
         &self,
     ) -> Result<Simulation<M, { plant::WINDOW_BAYS - 1 }>, HostError> {
         if self.spec.modes != M {
             return Err(self.error_at("modes", format!("not {M}")).into());
+        }
+        if self.spec.window_bays != plant::WINDOW_BAYS {
+            return Err(self
+                .error_at("window_bays", format!("only {} here", plant::WINDOW_BAYS))
+                .into());
         }
         let table = self.contact_table()?;
         Simulation::new(self.params, &table).map_err(|e| self.config_error(&e).into())
@@ -424,7 +431,7 @@ impl Scenario {
     ///
     /// A [`ConfigError`] from core, named by the key it concerns.
     pub fn build_on(&self, table: &ContactTable) -> Result<Box<dyn Plant>, HostError> {
-        let built = plant::build(self.spec.modes, self.params, table)
+        let built = plant::build(self.spec.modes, self.spec.window_bays, self.params, table)
             .ok_or_else(|| self.error_at("modes", "not a built size"))?;
         built.map_err(|e| self.config_error(&e).into())
     }

@@ -8,7 +8,7 @@ use railslip_core::contact::stick_slip::FrictionLaw;
 use railslip_core::params::WagonParams;
 use railslip_core::sim::{STEP_RANGE_S, SimParams};
 
-use crate::plant::MODE_COUNTS;
+use crate::plant::{MODE_COUNTS, WINDOW_BAY_COUNTS, WINDOW_BAYS};
 use crate::show::Short;
 
 /// Which wagon parameter set.
@@ -61,6 +61,8 @@ pub struct Spec {
     pub step_s: f64,
     /// Fourier modes per rail field.
     pub modes: usize,
+    /// Sleeper bays in the track window (one of [`WINDOW_BAY_COUNTS`]).
+    pub window_bays: usize,
     /// Wagon parameter set.
     pub load: Load,
 }
@@ -97,6 +99,7 @@ impl Spec {
             rail_profile_low: None,
             step_s: SCENARIO_STEP_S,
             modes: SCENARIO_MODES,
+            window_bays: WINDOW_BAYS,
             load: Load::Loaded,
         }
     }
@@ -163,6 +166,8 @@ pub enum Kind {
     },
     /// One of [`MODE_COUNTS`].
     Modes,
+    /// One of [`WINDOW_BAY_COUNTS`].
+    WindowBays,
     /// A string from a fixed set, or any string when empty.
     Text(&'static [&'static str]),
 }
@@ -187,7 +192,7 @@ const fn num(name: &'static str, min: f64, min_open: bool, max: f64, doc: &'stat
 }
 
 /// Every scenario key, in the order `to_toml` writes them.
-pub const KEYS: [Key; 18] = [
+pub const KEYS: [Key; 19] = [
     num(
         "speed_kmh",
         3.6e-5,
@@ -283,6 +288,11 @@ pub const KEYS: [Key; 18] = [
         doc: "Fourier modes per rail field: 32, 64, 128 or 256 (more modes need a smaller step_s)",
     },
     Key {
+        name: "window_bays",
+        kind: Kind::WindowBays,
+        doc: "sleeper bays in the track window: 30 or 60 (60 needs modes >= 64)",
+    },
+    Key {
         name: "load",
         kind: Kind::Text(&["loaded", "tare"]),
         doc: "wagon parameter set: loaded or tare",
@@ -319,6 +329,13 @@ pub fn check(key: &Key, value: &Value) -> Result<(), String> {
                 Ok(())
             } else {
                 Err(format!("{} is not a built size: {}", Short(*x), key.doc))
+            }
+        }
+        (Kind::WindowBays, Value::Number(x)) => {
+            if WINDOW_BAY_COUNTS.iter().any(|&b| b as f64 == *x) {
+                Ok(())
+            } else {
+                Err(format!("{} is not a built window: {}", Short(*x), key.doc))
             }
         }
         (Kind::Text(allowed), Value::Text(s)) => {
@@ -384,6 +401,7 @@ impl Spec {
             "rail_profile_low" => self.rail_profile_low = Some(t(value)),
             "step_s" => self.step_s = n(value),
             "modes" => self.modes = n(value) as usize,
+            "window_bays" => self.window_bays = n(value) as usize,
             "load" => {
                 self.load = if t(value) == "tare" {
                     Load::Tare
@@ -425,6 +443,7 @@ impl Spec {
             "rail_profile_low" => self.rail_profile_low.as_deref().map(s).unwrap_or_default(),
             "step_s" => f(self.step_s),
             "modes" => self.modes.to_string(),
+            "window_bays" => self.window_bays.to_string(),
             "load" => s(match self.load {
                 Load::Loaded => "loaded",
                 Load::Tare => "tare",

@@ -10,9 +10,9 @@ use crate::HostError;
 /// Modes per field the host supports.
 pub const SUPPORTED_MODES: [usize; 5] = [16, 32, 64, 128, 256];
 
-/// Window lengths in sleeper bays the host supports (each at most the mode count); 30 is
-/// the simulation's window.
-pub const SUPPORTED_BAYS: [usize; 7] = [8, 16, 30, 32, 64, 128, 256];
+/// Window lengths in sleeper bays the host supports (each at most the mode count); 30 and
+/// 60 are the simulation's windows.
+pub const SUPPORTED_BAYS: [usize; 8] = [8, 16, 30, 32, 60, 64, 128, 256];
 
 /// Default modes per field for the analysis commands.
 pub const DEFAULT_MODES: usize = 128;
@@ -76,9 +76,10 @@ pub fn build_model(
             dispatch!(modes, bays, params;
                 (16, 8), (16, 16),
                 (32, 8), (32, 16), (32, 30), (32, 32),
-                (64, 8), (64, 16), (64, 30), (64, 32), (64, 64),
-                (128, 8), (128, 16), (128, 30), (128, 32), (128, 64), (128, 128),
-                (256, 8), (256, 16), (256, 30), (256, 32), (256, 64), (256, 128), (256, 256),
+                (64, 8), (64, 16), (64, 30), (64, 32), (64, 60), (64, 64),
+                (128, 8), (128, 16), (128, 30), (128, 32), (128, 60), (128, 64), (128, 128),
+                (256, 8), (256, 16), (256, 30), (256, 32), (256, 60), (256, 64), (256, 128),
+                (256, 256),
             )
         })
         .map_err(|e| HostError::Usage(format!("cannot start the track-model thread: {e}")))?
