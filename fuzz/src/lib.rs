@@ -27,12 +27,12 @@ use std::sync::{Mutex, OnceLock};
 
 use railslip::contact_table::Profile;
 use railslip::contact_table::profile::{MAX_EXTENT_M, MIN_POINTS};
-use railslip::hil::candump;
+use railslip::io::candump;
+use railslip::io::snapshot_file;
 use railslip::limits;
 use railslip::plant::Plant;
 use railslip::run::RunPlan;
 use railslip::scenario::Scenario;
-use railslip::snapshot_file;
 use railslip::sweep::plan::{Param, SCENARIO_KEY, cases};
 use railslip_can::frame::{Control, Status, decode_sync, encode_control, encode_sync};
 use railslip_can::{Format, Frame, FrameId, StandardId, decode, decode_signals};

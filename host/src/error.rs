@@ -22,7 +22,7 @@ pub enum HostError {
     Usage(String),
     /// A snapshot file that cannot be read or resumed (`railslip run --resume`).
     #[error("{0}")]
-    SnapshotFile(#[from] crate::snapshot_file::SnapshotFileError),
+    SnapshotFile(#[from] crate::io::snapshot_file::SnapshotFileError),
     /// A figure could not be drawn (its series do not fit together, or plotters failed).
     #[error("{0}")]
     Plot(#[from] crate::plots::PlotError),

@@ -4,18 +4,56 @@
 //! same code the user runs. All I/O, parsing, clocks and threads live in this crate; the
 //! physics lives in [`railslip_core`].
 //!
-//! Data flows one way: a scenario ([`scenario`]) gives the parameters and the contact
-//! table ([`contact_table`]); [`plant`] builds the simulation at its mode count; [`run`],
-//! [`sweep`], [`converge`], [`report`] and [`modes`] drive it and analyse what it outputs
-//! ([`analysis`], [`track_analysis`], [`wagon_analysis`]); [`plots`] and the files are the
-//! sinks. [`hil`] serves the plant on CAN in real time ([`realtime`], [`wakeup`],
-//! [`budget`]); [`fmu`] packages it for FMI importers. [`cli`] holds the argument structure
-//! and the command handlers, [`error`] the error type (file, line and key), [`limits`] the
-//! resource limits on input, and [`atomic_write`], [`snapshot_file`], [`parallel`] and
-//! [`show`] the shared plumbing.
+//! Data flows one way: a scenario gives the parameters and the contact table; the plant
+//! steps them; the drivers run it; analysis reads what it outputs; the sinks write files.
+//!
+//! ## Modules, by what they own
+//!
+//! Inputs:
+//! - [`scenario`]: scenario files and the built-in paper cases, parsed into core's
+//!   parameters, with file, line and key in every error.
+//! - [`contact_table`]: wheel and rail profiles, and the contact-geometry table built from
+//!   them for core (and its on-disk cache).
+//! - [`limits`]: the resource limits on what input may ask for, and reading input files
+//!   within them.
+//!
+//! The plant:
+//! - [`plant`]: the seam to core: any [`Simulation`](railslip_core::sim::Simulation) size
+//!   behind one object-safe trait.
+//!
+//! Drivers (each steps the plant for one command):
+//! - [`run`]: one run over the curve: per-step wheel statistics, the decimated time series
+//!   and the summary.
+//! - [`sweep`]: parametric sweeps, resumable, shardable and merged.
+//! - [`converge`]: the convergence study over modes and time steps.
+//! - [`report`]: every paper scenario run, and the Markdown report of the findings.
+//! - [`modes`]: the coupled model linearised about a running state, and its modes.
+//!
+//! Analysis:
+//! - [`analysis`]: spectra, stick–slip counting, per-wheel statistics, the paper's
+//!   findings, and the dense linear algebra of the track and the wagon.
+//!
+//! The bus and real time:
+//! - [`hil`]: the plant on a CAN bus, in real time or in lockstep.
+//! - [`rig`]: the test-rig side of the bus: a minimal rig peer for rehearsal.
+//! - [`realtime`]: the real-time settings of the plant's thread (priority, CPU, mlock).
+//! - [`budget`]: the per-step time budget of `railslip budget`.
+//! - [`wakeup`]: the machine's own wake-up latency at the step period.
+//!
+//! Sinks:
+//! - [`plots`]: the figures of `railslip run` (SVG and PNG).
+//! - [`fmu`]: the plant packaged as an FMI 3.0 co-simulation FMU.
+//! - [`io`]: file-system transactions (a file or a directory written whole or not at all)
+//!   and the snapshot, frame-log and candump file formats.
+//!
+//! The command line and shared plumbing:
+//! - [`cli`]: the argument structure and one handler per command.
+//! - [`error`]: [`HostError`], what a command fails with, and its exit code.
+//! - [`parallel`]: the worker pool of sweeps and the report.
+//! - [`show`]: how numbers and input appear in messages (one short line).
+//! - [`tools`]: design tools that generated shipped files (the constructed profiles).
 
 pub mod analysis;
-pub mod atomic_write;
 pub mod budget;
 pub mod cli;
 pub mod contact_table;
@@ -23,6 +61,7 @@ pub mod converge;
 pub mod error;
 pub mod fmu;
 pub mod hil;
+pub mod io;
 pub mod limits;
 pub mod modes;
 pub mod parallel;
@@ -30,13 +69,12 @@ pub mod plant;
 pub mod plots;
 pub mod realtime;
 pub mod report;
+pub mod rig;
 pub mod run;
 pub mod scenario;
 pub mod show;
-pub mod snapshot_file;
 pub mod sweep;
-pub mod track_analysis;
-pub mod wagon_analysis;
+pub mod tools;
 pub mod wakeup;
 
 pub use error::HostError;

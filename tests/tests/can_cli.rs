@@ -250,7 +250,7 @@ fn decode_turns_a_candump_log_into_record_lines() {
     for (k, f) in frames.iter().enumerate() {
         let t = t0 + 250 * k as u64 + 17;
         log.push(candump_line(t, f));
-        expect.push(railslip::hil::record::line((t - (t0 + 17)) as f64 / 1e6, f).unwrap());
+        expect.push(railslip::io::frame_log::line((t - (t0 + 17)) as f64 / 1e6, f).unwrap());
     }
     // A point frame cut short is not a railslip frame: skipped, like an unknown id.
     log.push("(1765000000.008000) vcan0 193#0011".to_string());
@@ -264,7 +264,7 @@ fn decode_turns_a_candump_log_into_record_lines() {
         &encode_friction(0.2, 0.1, Format::Classic),
     ));
     expect.push(
-        railslip::hil::record::line(
+        railslip::io::frame_log::line(
             (9000 - 17) as f64 / 1e6,
             &encode_friction(0.2, 0.1, Format::Classic),
         )

@@ -269,7 +269,7 @@ fn record_lines_are_what_a_dbc_decoder_reads() {
     let mut frames = railslip_can::heapless::Vec::<Frame, 9>::new();
     encode(&out, 7, Format::Classic, &mut frames).expect("encode");
     for f in &frames {
-        let line = railslip::hil::record::line(1.0, f).expect("line");
+        let line = railslip::io::frame_log::line(1.0, f).expect("line");
         let json: serde_json::Value = serde_json::from_str(&line).expect("json");
         for (name, value) in decode_by_dbc(&d, f) {
             let got = json["signals"][&name].as_f64().expect(&name);
@@ -440,7 +440,7 @@ fn cantools_decodes_every_frame_as_the_codec_wrote_it() {
     let lines: Vec<String> = frames
         .iter()
         .chain(extra.iter())
-        .map(|f| railslip::hil::record::line(0.0, f).expect("line"))
+        .map(|f| railslip::io::frame_log::line(0.0, f).expect("line"))
         .collect();
     let dir = std::env::temp_dir().join(format!("railslip-cantools-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("tmp");

@@ -9,10 +9,10 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::thread;
 
-use railslip::hil::record::Recorder;
-use railslip::hil::rig::{self, FrictionAt, RigConfig, RigReport};
 use railslip::hil::{self, HilConfig, HilError, HilReport};
+use railslip::io::frame_log::Recorder;
 use railslip::plant::Plant;
+use railslip::rig::{self, FrictionAt, RigConfig, RigReport};
 use railslip::scenario::Scenario;
 use railslip_can::frame::{Control, encode_control, encode_friction};
 use railslip_can::transport::{FaultInjector, LocalBus, LocalEnd};
@@ -508,7 +508,7 @@ fn real_time_paces_steps_and_publishes_at_the_publish_rate() {
     assert_eq!(lines.len() as u64, r.frames_sent);
     let sent: Vec<String> = frames
         .iter()
-        .map(|f| railslip::hil::record::hex(f.data()))
+        .map(|f| railslip::io::frame_log::hex(f.data()))
         .collect();
     let recorded: Vec<String> = lines
         .iter()

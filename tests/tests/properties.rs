@@ -9,11 +9,11 @@ use std::sync::OnceLock;
 
 use proptest::prelude::*;
 use railslip::contact_table::Profile;
-use railslip::hil::candump;
+use railslip::io::candump;
+use railslip::io::snapshot_file;
 use railslip::plant::Plant;
 use railslip::run::RunPlan;
 use railslip::scenario::Scenario;
-use railslip::snapshot_file;
 use railslip::sweep::plan::{Param, cases};
 use railslip_can::{Format, Frame, FrameId, StandardId};
 

@@ -98,7 +98,7 @@ fn a_fixed_step_run_writes_a_consistent_summary_and_time_series() {
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     assert_eq!(header[..2], ["distance_m", "time_s"]);
-    let per_wheel = railslip::run::record::COLUMNS;
+    let per_wheel = railslip::run::time_series::COLUMNS;
     assert_eq!(header.len(), 2 + 8 * per_wheel);
     assert!(header.contains(&"w1r_creep_force_factor"));
     assert!(header.contains(&"w1r_flange_normal_n"));

@@ -3,7 +3,7 @@
 //!
 //! Every check states its tolerance and why it is defensible.
 
-use railslip::track_analysis::{
+use railslip::analysis::track::{
     self as ta, Coefficient, Direction, Position, TrackModel, build_model,
 };
 use railslip_core::track::timoshenko::{Plane, pinned_pinned_closed_form_hz};

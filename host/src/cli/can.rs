@@ -10,8 +10,8 @@ use serde::Serialize;
 
 use super::output::{Report, emit};
 use crate::HostError;
-use crate::hil::candump::{self, DecodeReport};
 use crate::hil::{DEFAULT_FD_DATA_BITRATE, HilError};
+use crate::io::candump::{self, DecodeReport};
 
 /// Prints the DBC (`can/railslip.dbc`).
 pub fn dbc() -> Result<(), HostError> {

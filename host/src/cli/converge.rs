@@ -6,9 +6,9 @@ use std::path::PathBuf;
 use clap::Args;
 
 use super::output::{Report, emit};
-use super::run::Staging;
 use crate::HostError;
 use crate::converge::{Study, figure::convergence_figure, study};
+use crate::io::staging::Staging;
 use crate::plots::write_figure;
 use crate::scenario::Scenario;
 

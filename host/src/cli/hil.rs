@@ -10,11 +10,11 @@ use railslip_can::transport::{LocalBus, SocketCan};
 
 use super::output::{Report, emit};
 use crate::HostError;
-use crate::hil::record::Recorder;
-use crate::hil::rig::{self, FrictionAt, RigConfig, RigReport};
 use crate::hil::{self, DEFAULT_FD_DATA_BITRATE, HilConfig, HilError, HilReport};
+use crate::io::frame_log::Recorder;
 use crate::plant::Plant;
 use crate::realtime::{self, RealtimeArgs};
+use crate::rig::{self, FrictionAt, RigConfig, RigReport};
 use crate::scenario::Scenario;
 
 /// The interface name in the report of a run with `--no-bus`.

@@ -7,7 +7,8 @@ use serde::Serialize;
 
 use super::output::{Report, emit};
 use crate::HostError;
-use crate::report::{self, Finding, Results};
+use crate::analysis::findings::{self, Finding, Results};
+use crate::report;
 
 /// Arguments of `railslip report`.
 #[derive(Debug, Clone, Args)]
@@ -67,7 +68,7 @@ pub fn run(args: &ReportArgs, json: bool) -> Result<(), HostError> {
     let t = std::time::Instant::now();
     let summaries = report::runs::run_all(&scenarios, jobs)?;
     let wall_s = t.elapsed().as_secs_f64();
-    let findings = report::evaluate(&Results(&summaries));
+    let findings = findings::evaluate(&Results(&summaries));
     let md = report::markdown(&summaries, &findings);
     std::fs::write(&args.out, md).map_err(|source| HostError::write(&args.out, source))?;
     emit(

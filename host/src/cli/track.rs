@@ -1,5 +1,5 @@
 //! `railslip track …`: pinned-pinned frequencies, receptance and static deflection of the
-//! modal track (core::track), analysed by [`crate::track_analysis`].
+//! modal track (core::track), analysed by [`crate::analysis::track`].
 
 use clap::{Args, Subcommand, ValueEnum};
 use railslip_core::track::timoshenko::{Plane, pinned_pinned_closed_form_hz};
@@ -9,7 +9,7 @@ use serde::Serialize;
 
 use super::output::{Report, emit};
 use crate::HostError;
-use crate::track_analysis::{
+use crate::analysis::track::{
     self as ta, DEFAULT_BAYS, DEFAULT_MODES, Direction, Position, TrackModel,
 };
 

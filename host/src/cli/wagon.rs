@@ -1,5 +1,5 @@
 //! `railslip wagon …`: the static wheel loads and the linearised modes of the 78-DOF wagon
-//! (core::wagon), analysed by [`crate::wagon_analysis`].
+//! (core::wagon), analysed by [`crate::analysis::wagon`].
 
 use clap::{Args, Subcommand, ValueEnum};
 use railslip_core::params::WagonParams;
@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use super::output::{Report, emit};
 use crate::HostError;
-use crate::wagon_analysis::{self as wa, WedgeLinearisation};
+use crate::analysis::wagon::{self as wa, WedgeLinearisation};
 
 /// Wagon subcommands.
 #[derive(Debug, Subcommand)]
@@ -144,7 +144,7 @@ pub fn statics(args: LoadArgs) -> Result<StaticsReport, HostError> {
 /// One mode as printed.
 #[derive(Debug, Clone, Serialize)]
 pub struct ModeReport {
-    /// Name (see `wagon_analysis::modes`).
+    /// Name (see `analysis::wagon::modes`).
     pub name: String,
     /// Undamped natural frequency, Hz.
     pub frequency_hz: f64,

@@ -27,7 +27,7 @@ pub fn convergence_figure(study: &Study) -> Figure {
     };
     // (side, quantity) panels of the leading wheelset.
     let per_wheel =
-        |side: &str, pick: fn(&crate::run::wheel_stats::WheelSummary) -> Option<f64>| {
+        |side: &str, pick: fn(&crate::analysis::wheel_stats::WheelSummary) -> Option<f64>| {
             steps
                 .iter()
                 .enumerate()

@@ -33,8 +33,8 @@ pub mod track_measures;
 use serde::Serialize;
 
 use crate::HostError;
+use crate::analysis::adhesion_count::Verdict;
 use crate::parallel;
-use crate::run::adhesion_count::Verdict;
 use crate::run::{RunOptions, Summary, simulate};
 use crate::scenario::Scenario;
 
@@ -172,7 +172,7 @@ impl Quantity {
     }
 
     /// The value in a wheel's summary row; `None` for an absent dominant frequency.
-    pub fn of(self, w: &crate::run::wheel_stats::WheelSummary) -> Option<f64> {
+    pub fn of(self, w: &crate::analysis::wheel_stats::WheelSummary) -> Option<f64> {
         Some(match self {
             Self::DominantHz => return w.dominant_hz,
             Self::Harmonic1 => w.sleeper_harmonics[0],
@@ -500,7 +500,7 @@ impl Study {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::run::wheel_stats::WheelSummary;
+    use crate::analysis::wheel_stats::WheelSummary;
 
     fn wheel(ws: u8, f: Option<f64>, slip: f64) -> WheelSummary {
         WheelSummary {

@@ -14,8 +14,8 @@ use railslip_core::track::TrackParams;
 use serde::Serialize;
 
 use crate::HostError;
+use crate::analysis::track::{self as ta, Direction, Position};
 use crate::plant::WINDOW_BAYS;
-use crate::track_analysis::{self as ta, Direction, Position};
 
 /// The point load of the deflection difference, N: about the paper wagon's static wheel
 /// load (26.5 t axle).

@@ -28,7 +28,7 @@ use self::archive::Entry;
 use self::description::{Header, MODEL_IDENTIFIER};
 use self::variables::Starts;
 use crate::HostError;
-use crate::atomic_write::write_atomically;
+use crate::io::atomic_write::write_atomically;
 use crate::run::RunPlan;
 use crate::scenario::Scenario;
 

@@ -10,7 +10,7 @@
 use railslip_core::contact::stick_slip::Adhesion;
 use railslip_core::sim::{StepOutput, WHEELS};
 
-use crate::run::record::wheel_label;
+use crate::run::time_series::wheel_label;
 use crate::scenario::Scenario;
 
 /// Lowest friction coefficient a parameter or input may set, dimensionless: the DBC's lower

@@ -1,5 +1,5 @@
 //! The HIL plant: the simulation on a CAN bus, streaming contact forces (per wheel, and
-//! with `points` per contact point) and taking commands, and its rehearsal peer.
+//! with `points` per contact point) and taking commands.
 //!
 //! - [`run`]: the plant over any [`Transport`], in one of two modes:
 //!   - real time ([`realtime`]): steps paced to absolute deadlines at H Hz, contact frames
@@ -8,25 +8,20 @@
 //!     the plant answers with that period's frames, so the stream is reproducible.
 //! - [`session`]: what both modes share: commands in between steps, bad frames counted,
 //!   publishing with retry of a full transmit queue.
-//! - [`rig`]: `railslip rig`, a minimal rig for rehearsal: sends `SYNC`s (and a friction
-//!   command), records and checks what comes back.
-//! - [`record`]: the JSON-lines form of frames, written on its own thread.
-//! - [`candump`]: reading `candump -L` logs (`railslip decode`).
+//! - [`Recorder`](crate::io::frame_log::Recorder) logs the frames (`--record`).
 //! - [`pacing`]: the monotonic clock, absolute-deadline sleep and the jitter histogram.
 //! - [`command_latency`]: from a `CMD_FRICTION` taken in to the first contact frame that
 //!   reflects it.
 //!
-//! The codec, the DBC and the transports are in [`railslip_can`]; the wall clock lives only
-//! here (the core never reads one).
+//! The rehearsal peer on the other side of the bus is [`crate::rig`]; the codec, the DBC and
+//! the transports are in [`railslip_can`]. The wall clock lives only here and in the rig
+//! (the core never reads one).
 
-pub mod candump;
 pub mod command_latency;
 mod error;
 pub mod lockstep;
 pub mod pacing;
 pub mod realtime;
-pub mod record;
-pub mod rig;
 pub mod session;
 
 use std::path::PathBuf;
@@ -39,8 +34,8 @@ use serde::Serialize;
 
 pub use self::command_latency::CommandLatency;
 pub use self::error::HilError;
-use self::record::Recorder;
 use self::session::Session;
+use crate::io::frame_log::Recorder;
 use crate::plant::Plant;
 use crate::realtime::{self as rt, Granted};
 

@@ -16,7 +16,7 @@ use railslip_core::sim::CommandKind;
 use super::HilError;
 use super::command_latency::CommandLatency;
 use super::pacing::{now_ns, sleep_until};
-use super::record::Recorder;
+use crate::io::frame_log::Recorder;
 use crate::plant::Plant;
 
 /// Send attempts per frame while the transmit queue reports full.

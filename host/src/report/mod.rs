@@ -2,14 +2,13 @@
 //! findings set against railslip's, marked reproduced, partial or not with their criteria
 //! and mechanisms, the frequencies and wavelengths, and the calibrated parameters.
 
-pub mod findings;
 pub mod runs;
 
 use std::fmt::Write as _;
 
 use railslip_core::params::{CALIBRATED_CENTRE_BOWL_MU, CALIBRATED_WEDGE_MU};
 
-pub use self::findings::{Finding, Outcome, Results, evaluate};
+use crate::analysis::findings::{Finding, Outcome};
 use crate::run::Summary;
 
 /// The calibrated parameters and why (the values live in core's `WagonParams`).

@@ -1,23 +1,21 @@
 //! One run of a scenario: step the plant over the curve, accumulate each wheel's findings
 //! at the full step rate, keep a decimated record, and summarise.
 //!
-//! Data flow: [`Scenario`] → [`Plant`] → per-step [`WheelStats`] and [`Record`] →
+//! Data flow: [`Scenario`] → [`Plant`] → per-step [`WheelStats`] and [`TimeSeries`] →
 //! [`Summary`]. `railslip run`, `sweep` and `report` all go through [`simulate`].
 
-pub mod adhesion_count;
-pub mod record;
 pub mod stations;
 pub mod summary;
-pub mod wheel_stats;
+pub mod time_series;
 
 use std::time::Instant;
 
 use railslip_core::sim::WHEELS;
 
-pub use self::record::Record;
 use self::stations::{CurveStations, end_station_m, left_is_high, rail_of, wheelset_offsets_m};
 pub use self::summary::Summary;
-use self::wheel_stats::WheelStats;
+pub use self::time_series::TimeSeries;
+use crate::analysis::wheel_stats::WheelStats;
 use crate::plant::Plant;
 use crate::scenario::{Scenario, ScenarioError};
 use crate::show::num;
@@ -32,9 +30,9 @@ pub const ANALYSIS_HZ: f64 = 2000.0;
 /// (its total is bounded by [`limits::MEMORY_MIB`] before the run).
 const RESERVED_SAMPLES: u64 = 1 << 20;
 
-/// Bytes one record sample keeps: distance, time and the [`record::COLUMNS`] quantities per
+/// Bytes one record sample keeps: distance, time and the [`time_series::COLUMNS`] quantities per
 /// wheel, as f64.
-pub const RECORD_SAMPLE_BYTES: u64 = 8 * (2 + record::COLUMNS as u64 * WHEELS as u64);
+pub const RECORD_SAMPLE_BYTES: u64 = 8 * (2 + time_series::COLUMNS as u64 * WHEELS as u64);
 
 /// Bytes one arc-series sample keeps, all wheels, with the spectrum's complex work buffer.
 const ARC_SAMPLE_BYTES: u64 = WHEELS as u64 * (8 + 16);
@@ -196,7 +194,7 @@ pub struct RunResult {
     /// The summary.
     pub summary: Summary,
     /// The decimated record (empty without `output_hz`).
-    pub record: Record,
+    pub series: TimeSeries,
     /// The plant after the last step (for snapshots).
     pub plant: Box<dyn Plant>,
     /// Per wheel, the arc series of the creep force factor at `summary.analysis_hz`.
@@ -232,7 +230,7 @@ pub fn simulate(
     )?;
     let (total_steps, block, every) = (plan.total_steps, plan.block, plan.every);
     let analysis_hz = 1.0 / (f64::from(block) * h);
-    let mut record = Record::new(
+    let mut series = TimeSeries::new(
         every.map_or(0.0, |e| 1.0 / (e as f64 * h)),
         usize::try_from(plan.record_samples.min(RESERVED_SAMPLES)).unwrap_or(0),
     );
@@ -259,7 +257,7 @@ pub fn simulate(
             }
         }
         if every.is_some_and(|e| (k + 1) % e == 0) {
-            record.push(out);
+            series.push(out);
         }
         if k % report_every == 0 {
             progress(k as f64 / total_steps as f64);
@@ -303,7 +301,7 @@ pub fn simulate(
     };
     Ok(RunResult {
         summary,
-        record,
+        series,
         plant,
         arc_series,
     })

@@ -4,7 +4,7 @@
 use railslip_core::alignment::CurveDirection;
 use railslip_core::sim::SimParams;
 
-use super::adhesion_count::{JUNCTION_MARGIN_M, Place};
+use crate::analysis::adhesion_count::{JUNCTION_MARGIN_M, Place};
 
 /// The stretches of the alignment, stations in m.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::wheel_stats::WheelSummary;
+use crate::analysis::wheel_stats::WheelSummary;
 
 /// The summary of one run.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::plan::Param;
 use crate::HostError;
-use crate::atomic_write::write_atomically;
+use crate::io::atomic_write::write_atomically;
 
 /// One case's record in the manifest.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]

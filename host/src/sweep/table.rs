@@ -6,7 +6,7 @@ use std::path::Path;
 
 use super::plan::Param;
 use crate::HostError;
-use crate::atomic_write::write_atomically;
+use crate::io::atomic_write::write_atomically;
 use crate::run::Summary;
 
 /// Per-wheel columns, after the wheel's `ws{n}_{high|low}_` prefix.

@@ -13,8 +13,8 @@ use std::path::Path;
 use railslip_can::{Format, Frame, FrameId, StandardId};
 use serde::Serialize;
 
-use super::HilError;
-use super::record::line;
+use super::frame_log::line;
+use crate::hil::HilError;
 use crate::show::excerpt;
 
 /// One record of a log.

@@ -26,7 +26,7 @@
 //! in mm).
 //!
 //! Units here are the file's: millimetres. Coordinates follow the profile format
-//! ([module docs](super)): a wheel's y from the flange back towards the field side and z the
+//! ([`crate::contact_table`]): a wheel's y from the flange back towards the field side and z the
 //! radius offset from the tape circle (y = 70 mm); a rail's y from its centreline towards
 //! the field side and z its height below the top (≤ 0).
 
@@ -492,7 +492,7 @@ pub fn rail() -> Vec<(f64, f64)> {
 fn header(title: &str, body: &[&str]) -> Vec<String> {
     let mut h = vec![
         format!("railslip shipped profile: {title}"),
-        "Constructed by railslip (host/src/contact_table/construct.rs); NOT a measured profile.".into(),
+        "Constructed by railslip (host/src/tools/profile_design.rs); NOT a measured profile.".into(),
         "No public ANZR-1 wheel or AS60 rail coordinates exist (docs/parameters.md §5).".into(),
         "Regenerate: RAILSLIP_REGENERATE_PROFILES=1 cargo test -p railslip shipped_profiles_match_the_generator".into(),
         String::new(),
@@ -505,7 +505,7 @@ fn header(title: &str, body: &[&str]) -> Vec<String> {
 
 /// The shipped files: (file name, text).
 pub fn shipped_files() -> Vec<(&'static str, String)> {
-    use super::profile::to_text;
+    use crate::contact_table::profile::to_text;
     let wheel_conv = [
         "Wheel convention: y = lateral position from the flange back (inner face of the rim),",
         "increasing towards the field side; z = radius offset from the nominal rolling radius,",

@@ -23,7 +23,7 @@ use railslip_core::sim::SnapshotError;
 use railslip_core::sim::snapshot::Crc32;
 
 use crate::HostError;
-use crate::atomic_write::write_atomically;
+use crate::io::atomic_write::write_atomically;
 use crate::plant::Plant;
 use crate::scenario::Scenario;
 

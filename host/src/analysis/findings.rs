@@ -5,16 +5,16 @@
 //! Conventions: wheelsets 1 and 3 lead their bogies, 2 and 4 trail (the paper's Figure 3
 //! compares a bogie's leading and trailing wheelsets). A wheel *stick-slips* when its
 //! verdict over the arc body is `stick_slip`: repeated stick → slip → stick cycles
-//! (`run::adhesion_count`, criteria in `docs/contact-accounting.md`); a wheel slipping over
+//! (`analysis::adhesion_count`, criteria in `docs/contact-accounting.md`); a wheel slipping over
 //! most of the arc *slides*, and a slip at a transition–arc junction is a transient. Each
 //! finding's criterion is written in its function's doc and was fixed before the report
 //! was run with it.
 
 use serde::Serialize;
 
+use crate::analysis::adhesion_count::Verdict;
+use crate::analysis::wheel_stats::WheelSummary;
 use crate::run::Summary;
-use crate::run::adhesion_count::Verdict;
-use crate::run::wheel_stats::WheelSummary;
 
 /// How far railslip reproduces a finding.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

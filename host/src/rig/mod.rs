@@ -1,5 +1,5 @@
-//! `railslip rig`: a minimal rig peer, so that `hil --lockstep` can be rehearsed without
-//! hardware.
+//! `railslip rig`: the test-rig side of the bus, a minimal rig peer, so that
+//! `hil --lockstep` can be rehearsed without hardware.
 //!
 //! 1. Wait (at most `wait_s`) for the plant's first `STATUS`, so rig and plant can be
 //!    started in either order.
@@ -22,9 +22,9 @@ use railslip_can::frame::{CONTACT, POINT, Status, encode_friction, encode_sync, 
 use railslip_can::{Format, Frame, FrameId, Transport, decode_signals};
 use serde::Serialize;
 
-use super::HilError;
-use super::pacing::now_ns;
-use super::record::Recorder;
+use crate::hil::HilError;
+use crate::hil::pacing::now_ns;
+use crate::io::frame_log::Recorder;
 
 /// A friction command to send after the answer to `SYNC` number `after_sync` (1-based).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -295,7 +295,7 @@ impl<T: Transport> Rig<'_, T> {
             match self.bus.send(frame) {
                 Ok(()) => return Ok(()),
                 Err(railslip_can::SendError::QueueFull) => {
-                    super::pacing::sleep_until(now_ns() + 100_000)
+                    crate::hil::pacing::sleep_until(now_ns() + 100_000)
                 }
                 Err(railslip_can::SendError::Other(e)) => {
                     return Err(HilError::Bus {

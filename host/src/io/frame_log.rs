@@ -25,7 +25,7 @@ use railslip_can::{Decoded, Frame, decode_signals};
 use serde::Serialize;
 use serde::ser::SerializeMap;
 
-use super::HilError;
+use crate::hil::HilError;
 
 /// The signals of a decoded frame, serialised as a JSON object in signal order.
 struct Signals(Decoded);

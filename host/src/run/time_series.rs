@@ -80,7 +80,7 @@ fn wheel_values(w: &WheelOutput) -> [f64; COLUMNS] {
 
 /// Decimated samples of a run.
 #[derive(Debug, Clone, Default)]
-pub struct Record {
+pub struct TimeSeries {
     /// Sample rate, Hz.
     pub sample_hz: f64,
     /// Car body station, m.
@@ -91,7 +91,7 @@ pub struct Record {
     pub wheels: [[Vec<f64>; COLUMNS]; WHEELS],
 }
 
-impl Record {
+impl TimeSeries {
     /// An empty record at `sample_hz`, with room for `capacity` samples.
     pub fn new(sample_hz: f64, capacity: usize) -> Self {
         let mut r = Self {
