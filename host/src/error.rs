@@ -1,9 +1,20 @@
-//! The host error type. Each variant says what was wrong and where (file, line, key or
-//! value); only `main.rs` turns it into an exit code.
+//! The command line's error type: the sum of the failures the modules own, each kept typed
+//! (with its [`source`](std::error::Error::source)), and the one place that maps a failure
+//! to an exit code. Each variant says what was wrong and where (file, line, key or value);
+//! only `main.rs` turns it into an exit code.
 
 use railslip_core::ParamError;
+use railslip_core::sim::StepError;
 
 use crate::contact_table::ProfileError;
+use crate::hil::HilError;
+use crate::io::WriteError;
+use crate::io::candump::CanLogError;
+use crate::io::snapshot_file::SnapshotFileError;
+use crate::plots::PlotError;
+use crate::realtime::RealtimeError;
+use crate::rig::RigError;
+use crate::scenario::ScenarioError;
 
 /// Anything a CLI command can fail with.
 #[derive(Debug, thiserror::Error)]
@@ -16,52 +27,61 @@ pub enum HostError {
     Profile(#[from] ProfileError),
     /// A scenario file or name that is malformed, unknown or out of range.
     #[error("{0}")]
-    Scenario(#[from] crate::scenario::ScenarioError),
+    Scenario(#[from] ScenarioError),
     /// A command-line value that is well-formed but unusable.
     #[error("{0}")]
     Usage(String),
     /// A snapshot file that cannot be read or resumed (`railslip run --resume`).
     #[error("{0}")]
-    SnapshotFile(#[from] crate::io::snapshot_file::SnapshotFileError),
+    SnapshotFile(#[from] SnapshotFileError),
     /// A figure could not be drawn (its series do not fit together, or plotters failed).
     #[error("{0}")]
-    Plot(#[from] crate::plots::PlotError),
-    /// A simulation stopped with a fault (divergence) in the middle of a run.
-    #[error("scenario {scenario}: the simulation stopped: {message}")]
+    Plot(#[from] PlotError),
+    /// A step of the simulation diverged in the middle of a run.
+    #[error("scenario {scenario}: the simulation stopped: {source}{context}")]
     Simulation {
         /// The scenario.
         scenario: String,
-        /// The fault, the step and the station.
+        /// Where the driver was, ` (step k, car body at s m)`, or empty.
+        context: String,
+        /// The fault, the step and the station, as core reports it.
+        #[source]
+        source: StepError,
+    },
+    /// A simulation that ran, but gave no usable linearisation or modes (`railslip modes`).
+    #[error("scenario {scenario}: the simulation stopped: {message}")]
+    Modes {
+        /// The scenario.
+        scenario: String,
+        /// What failed.
         message: String,
     },
-    /// The CAN plant, the rig peer or the log decoder failed (`railslip hil`, `rig`,
-    /// `decode`).
+    /// The CAN plant failed (`railslip hil`).
     #[error("{0}")]
-    Hil(#[from] crate::hil::HilError),
+    Hil(#[from] HilError),
+    /// The rig peer failed (`railslip rig`).
+    #[error("{0}")]
+    Rig(#[from] RigError),
+    /// A candump log that cannot be read or decoded (`railslip decode`).
+    #[error("{0}")]
+    CanLog(#[from] CanLogError),
     /// A real-time setting (`--rt-priority`, `--cpu`, `--mlock`) out of range, not
     /// permitted, or naming no CPU.
     #[error("{0}")]
-    Realtime(#[from] crate::realtime::RealtimeError),
+    Realtime(#[from] RealtimeError),
     /// An output could not be written.
-    #[error("cannot write {path}: {source}")]
-    Write {
-        /// The file or stream.
-        path: String,
-        /// The underlying I/O error.
-        source: std::io::Error,
-    },
+    #[error(transparent)]
+    Write(#[from] WriteError),
 }
 
 impl HostError {
     /// [`HostError::Write`] for `path`.
     pub fn write(path: &std::path::Path, source: std::io::Error) -> Self {
-        Self::Write {
-            path: path.display().to_string(),
-            source,
-        }
+        Self::Write(WriteError::new(path, source))
     }
 
-    /// The process exit code for this error: 2 for bad input, 1 for failures to write.
+    /// The process exit code for this error: 2 for bad input, 1 for failures while running
+    /// or writing.
     pub fn exit_code(&self) -> u8 {
         match self {
             Self::Param(_)
@@ -70,8 +90,10 @@ impl HostError {
             | Self::Usage(_)
             | Self::SnapshotFile(_)
             | Self::Realtime(_) => 2,
-            Self::Write { .. } | Self::Plot(_) | Self::Simulation { .. } => 1,
+            Self::Write(_) | Self::Plot(_) | Self::Simulation { .. } | Self::Modes { .. } => 1,
             Self::Hil(e) => e.exit_code(),
+            Self::Rig(e) => e.exit_code(),
+            Self::CanLog(e) => e.exit_code(),
         }
     }
 }

@@ -12,7 +12,7 @@ use std::thread;
 use railslip::hil::{self, HilConfig, HilError, HilReport};
 use railslip::io::frame_log::Recorder;
 use railslip::plant::Plant;
-use railslip::rig::{self, FrictionAt, RigConfig, RigReport};
+use railslip::rig::{self, FrictionAt, RigConfig, RigError, RigReport};
 use railslip::scenario::Scenario;
 use railslip_can::frame::{Control, encode_control, encode_friction};
 use railslip_can::transport::{FaultInjector, LocalBus, LocalEnd};
@@ -420,7 +420,7 @@ fn a_simulation_fault_sends_status_with_fault_set() {
         Some(rec),
         &AtomicBool::new(false),
     );
-    assert!(matches!(r, Err(HilError::Fault(_))), "{r:?}");
+    assert!(matches!(r, Err(RigError::Fault(_))), "{r:?}");
     let report = t.join().unwrap().expect("hil");
     let fault = report.fault.expect("fault reported");
     assert!(fault.contains("step 80"), "{fault}");

@@ -148,10 +148,12 @@ pub fn budget(args: &BudgetArgs) -> Result<BudgetReport, HostError> {
     // on its CPU; a refusal leaves nothing done.
     let granted = realtime::apply(&args.realtime.request())?;
     let mut plant = scenario.build()?;
-    let times = budget::measure(plant.as_mut(), args.steps).map_err(|e| HostError::Simulation {
-        scenario: scenario.name.clone(),
-        message: e.to_string(),
-    })?;
+    let times =
+        budget::measure(plant.as_mut(), args.steps).map_err(|source| HostError::Simulation {
+            scenario: scenario.name.clone(),
+            context: String::new(),
+            source,
+        })?;
     let period_ns = (1e9 / args.step_hz).round() as u64;
     let wake = wakeup::measure(period_ns, wakeups(args));
     let step_s = plant.params().step_s;

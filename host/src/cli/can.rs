@@ -10,17 +10,16 @@ use serde::Serialize;
 
 use super::output::{Report, emit};
 use crate::HostError;
-use crate::hil::{DEFAULT_FD_DATA_BITRATE, HilError};
+use crate::hil::DEFAULT_FD_DATA_BITRATE;
+use crate::io::WriteError;
+use crate::io::candump::CanLogError;
 use crate::io::candump::{self, DecodeReport};
 
 /// Prints the DBC (`can/railslip.dbc`).
 pub fn dbc() -> Result<(), HostError> {
     let mut out = std::io::stdout().lock();
     out.write_all(railslip_can::dbc::text().as_bytes())
-        .map_err(|source| HostError::Write {
-            path: "<stdout>".into(),
-            source,
-        })
+        .map_err(|source| HostError::Write(WriteError::named("<stdout>", source)))
 }
 
 /// Arguments of `railslip busload`.
@@ -159,14 +158,14 @@ pub fn decode(args: &DecodeArgs, json: bool) -> Result<(), HostError> {
     match &args.jsonl {
         Some(path) => {
             let name = path.display().to_string();
-            let file = std::fs::File::create(path).map_err(|source| HilError::File {
+            let file = std::fs::File::create(path).map_err(|source| CanLogError::Write {
                 path: name.clone(),
                 source,
             })?;
             let mut out = std::io::BufWriter::new(file);
             let (decoded, skipped) = candump::write_jsonl(&frames, &mut out, &name)?;
             out.flush()
-                .map_err(|source| HilError::File { path: name, source })?;
+                .map_err(|source| CanLogError::Write { path: name, source })?;
             emit(&report(decoded, skipped), json)
         }
         None => {

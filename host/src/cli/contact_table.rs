@@ -185,10 +185,7 @@ pub(super) fn run(args: TableArgs, json: bool) -> Result<(), HostError> {
     let mut report = TableReport::new(&args.wheel, &rail_spec, &table);
     report.rigid_bogie = rigid_bogie;
     if let Some(path) = &args.csv {
-        std::fs::write(path, csv(&table)).map_err(|source| HostError::Write {
-            path: path.display().to_string(),
-            source,
-        })?;
+        std::fs::write(path, csv(&table)).map_err(|source| HostError::write(path, source))?;
     }
     emit(&report, json)
 }

@@ -11,10 +11,11 @@ use railslip_can::transport::{LocalBus, SocketCan};
 use super::output::{Report, emit};
 use crate::HostError;
 use crate::hil::{self, DEFAULT_FD_DATA_BITRATE, HilConfig, HilError, HilReport};
+use crate::io::WriteError;
 use crate::io::frame_log::Recorder;
 use crate::plant::Plant;
 use crate::realtime::{self, RealtimeArgs};
-use crate::rig::{self, FrictionAt, RigConfig, RigReport};
+use crate::rig::{self, FrictionAt, RigConfig, RigError, RigReport};
 use crate::scenario::Scenario;
 
 /// The interface name in the report of a run with `--no-bus`.
@@ -167,10 +168,8 @@ fn build_plant(scenario: &str, step_hz: u64, modes: usize) -> Result<Box<dyn Pla
 fn stop_flag() -> Result<Arc<AtomicBool>, HostError> {
     let stop = Arc::new(AtomicBool::new(false));
     for sig in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
-        signal_hook::flag::register(sig, Arc::clone(&stop)).map_err(|source| HostError::Write {
-            path: "<signal handler>".into(),
-            source,
-        })?;
+        signal_hook::flag::register(sig, Arc::clone(&stop))
+            .map_err(|source| HostError::Write(WriteError::named("<signal handler>", source)))?;
     }
     Ok(stop)
 }
@@ -303,15 +302,20 @@ pub fn rig(args: &RigArgs, json: bool) -> Result<(), HostError> {
         },
         points: args.points,
     };
-    let bus = SocketCan::open(&args.iface).map_err(HilError::from)?;
-    let recorder = args.record.as_deref().map(Recorder::create).transpose()?;
+    let bus = SocketCan::open(&args.iface).map_err(RigError::from)?;
+    let recorder = args
+        .record
+        .as_deref()
+        .map(Recorder::create)
+        .transpose()
+        .map_err(RigError::from)?;
     let stop = stop_flag()?;
     let report = rig::run(&config, bus, recorder, &stop)?;
     emit(&report, json)?;
     if report.complete() {
         Ok(())
     } else {
-        Err(HilError::Protocol(format!(
+        Err(RigError::Protocol(format!(
             "{} contact frames missing, {} duplicated, {} counter errors",
             report.missing_frames, report.duplicate_frames, report.counter_errors
         ))

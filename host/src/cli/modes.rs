@@ -101,8 +101,8 @@ impl Report for ModesResult {
 /// # Errors
 ///
 /// [`HostError::Usage`] for a non-finite or off-alignment station, a bad band or scale;
-/// the scenario's errors; [`HostError::Simulation`] when the run or the eigenproblem
-/// fails.
+/// the scenario's errors; [`HostError::Simulation`] when the run diverges,
+/// [`HostError::Modes`] when the eigenproblem fails.
 pub fn modes(args: &ModesArgs) -> Result<ModesResult, HostError> {
     if !(args.perturbation_scale.is_finite() && args.perturbation_scale > 0.0) {
         return Err(HostError::Usage(format!(

@@ -5,6 +5,7 @@ use std::io::Write;
 use serde::Serialize;
 
 use crate::HostError;
+use crate::io::WriteError;
 
 /// A command's result: serialisable for `--json`, and readable as text.
 pub trait Report: Serialize {
@@ -19,16 +20,13 @@ pub trait Report: Serialize {
 /// [`HostError::Write`] when stdout is closed.
 pub fn emit<R: Report>(report: &R, json: bool) -> Result<(), HostError> {
     let text = if json {
-        serde_json::to_string(report).map_err(|e| HostError::Write {
-            path: "<stdout>".into(),
-            source: std::io::Error::other(e),
+        serde_json::to_string(report).map_err(|e| {
+            HostError::Write(WriteError::named("<stdout>", std::io::Error::other(e)))
         })?
     } else {
         report.human()
     };
     let mut out = std::io::stdout().lock();
-    writeln!(out, "{}", text.trim_end()).map_err(|source| HostError::Write {
-        path: "<stdout>".into(),
-        source,
-    })
+    writeln!(out, "{}", text.trim_end())
+        .map_err(|source| HostError::Write(WriteError::named("<stdout>", source)))
 }

@@ -1,9 +1,11 @@
-//! Errors of the HIL plant, the rig peer and the log decoder. Each names the interface,
-//! file or setting, and the number that was wrong.
+//! Errors of the HIL plant. Each names the interface, file or setting, and the number that
+//! was wrong.
 
 use railslip_can::transport::OpenError;
 
-/// Why `railslip hil`, `railslip rig` or `railslip decode` failed.
+use crate::io::frame_log::FrameLogError;
+
+/// Why `railslip hil` failed.
 #[derive(Debug, thiserror::Error)]
 pub enum HilError {
     /// The interface is missing, down, not CAN, or the kernel has no SocketCAN.
@@ -37,60 +39,18 @@ pub enum HilError {
     /// The simulation diverged; the plant sent `STATUS` with `fault` set.
     #[error("the simulation faulted: {0}")]
     Fault(String),
-    /// The peer did not answer in time.
-    #[error("timed out after {seconds} s waiting for {what}")]
-    Timeout {
-        /// What was awaited.
-        what: String,
-        /// The timeout, s.
-        seconds: f64,
-    },
-    /// The peer's frames broke the protocol (missing frames, counters out of order).
-    #[error("{0}")]
-    Protocol(String),
-    /// A candump log line that cannot be read.
-    #[error("{path}:{line}: {message}")]
-    Log {
-        /// The log file.
-        path: String,
-        /// 1-based line number.
-        line: usize,
-        /// What is wrong with it.
-        message: String,
-    },
-    /// A candump log could not be read (missing, a directory, no permission).
-    #[error("cannot read candump log {path}: {source}")]
-    LogRead {
-        /// The log file.
-        path: String,
-        /// The error.
-        source: std::io::Error,
-    },
-    /// A file could not be read or written.
-    #[error("{path}: {source}")]
-    File {
-        /// The file.
-        path: String,
-        /// The error.
-        source: std::io::Error,
-    },
+    /// The frame log (`--record`) could not be written.
+    #[error(transparent)]
+    FrameLog(#[from] FrameLogError),
 }
 
 impl HilError {
-    /// 2 for a bad configuration or input (interface, rates, bus load, log syntax), 1 for
-    /// failures while running.
+    /// 2 for a bad configuration (interface, rates, bus load), 1 for failures while
+    /// running.
     pub fn exit_code(&self) -> u8 {
         match self {
-            Self::Open(_)
-            | Self::BusLoad { .. }
-            | Self::Config(_)
-            | Self::Log { .. }
-            | Self::LogRead { .. } => 2,
-            Self::Bus { .. }
-            | Self::Fault(_)
-            | Self::Timeout { .. }
-            | Self::Protocol(_)
-            | Self::File { .. } => 1,
+            Self::Open(_) | Self::BusLoad { .. } | Self::Config(_) => 2,
+            Self::Bus { .. } | Self::Fault(_) | Self::FrameLog(_) => 1,
         }
     }
 }

@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::HostError;
+use super::WriteError;
 
 /// Writes `bytes` to `path` via `path` + `.part` and a rename.
 ///
@@ -13,14 +13,14 @@ use crate::HostError;
 ///
 /// # Errors
 ///
-/// [`HostError::Write`] naming `path`.
-pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), HostError> {
+/// A [`WriteError`] naming `path`.
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
     let mut tmp = path.as_os_str().to_owned();
     tmp.push(".part");
     let tmp = TempFile(PathBuf::from(tmp));
     std::fs::write(&tmp.0, bytes)
         .and_then(|()| std::fs::rename(&tmp.0, path))
-        .map_err(|e| HostError::write(path, e))
+        .map_err(|e| WriteError::new(path, e))
 }
 
 /// A temporary file, removed when dropped (after a successful rename it is already gone).

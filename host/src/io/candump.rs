@@ -14,8 +14,50 @@ use railslip_can::{Format, Frame, FrameId, StandardId};
 use serde::Serialize;
 
 use super::frame_log::line;
-use crate::hil::HilError;
 use crate::show::excerpt;
+
+/// Why a candump log could not be read, decoded or written out.
+#[derive(Debug, thiserror::Error)]
+pub enum CanLogError {
+    /// A line that cannot be read.
+    #[error("{path}:{line}: {message}")]
+    Syntax {
+        /// The log file.
+        path: String,
+        /// 1-based line number.
+        line: usize,
+        /// What is wrong with it.
+        message: String,
+    },
+    /// The log could not be read (missing, a directory, no permission).
+    #[error("cannot read candump log {path}: {source}")]
+    Read {
+        /// The log file.
+        path: String,
+        /// The error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The JSON lines could not be written.
+    #[error("{path}: {source}")]
+    Write {
+        /// The output file or stream.
+        path: String,
+        /// The error.
+        #[source]
+        source: std::io::Error,
+    },
+}
+
+impl CanLogError {
+    /// 2 for a log that cannot be read or decoded (bad input), 1 for an output that fails.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            Self::Syntax { .. } | Self::Read { .. } => 2,
+            Self::Write { .. } => 1,
+        }
+    }
+}
 
 /// One record of a log.
 #[derive(Debug, Clone, PartialEq)]
@@ -35,7 +77,7 @@ const CAN_ERR_FLAG: u32 = 0x2000_0000;
 ///
 /// # Errors
 ///
-/// What is malformed, as a message for [`HilError::Log`].
+/// What is malformed, as a message for [`CanLogError::Syntax`].
 pub fn parse_line(text: &str) -> Result<Option<LogFrame>, String> {
     let text = text.trim();
     if text.is_empty() {
@@ -167,11 +209,11 @@ fn hex_digit(b: u8) -> Option<u8> {
 ///
 /// # Errors
 ///
-/// [`HilError::LogRead`] if it cannot be read (missing, a directory), [`HilError::Log`]
+/// [`CanLogError::Read`] if it cannot be read (missing, a directory), [`CanLogError::Syntax`]
 /// naming the first bad line (malformed, or not UTF-8 text).
-pub fn read(path: &Path) -> Result<Vec<LogFrame>, HilError> {
+pub fn read(path: &Path) -> Result<Vec<LogFrame>, CanLogError> {
     let name = path.display().to_string();
-    let bytes = crate::limits::read_input(path).map_err(|source| HilError::LogRead {
+    let bytes = crate::limits::read_input(path).map_err(|source| CanLogError::Read {
         path: name.clone(),
         source,
     })?;
@@ -182,9 +224,9 @@ pub fn read(path: &Path) -> Result<Vec<LogFrame>, HilError> {
 ///
 /// # Errors
 ///
-/// [`HilError::Log`] naming the first bad line (malformed, or not UTF-8 text).
-pub fn parse(bytes: &[u8], name: &str) -> Result<Vec<LogFrame>, HilError> {
-    let text = std::str::from_utf8(bytes).map_err(|e| HilError::Log {
+/// [`CanLogError::Syntax`] naming the first bad line (malformed, or not UTF-8 text).
+pub fn parse(bytes: &[u8], name: &str) -> Result<Vec<LogFrame>, CanLogError> {
+    let text = std::str::from_utf8(bytes).map_err(|e| CanLogError::Syntax {
         path: name.to_owned(),
         line: bytes[..e.valid_up_to()]
             .iter()
@@ -195,7 +237,7 @@ pub fn parse(bytes: &[u8], name: &str) -> Result<Vec<LogFrame>, HilError> {
     })?;
     let mut out = Vec::new();
     for (i, l) in text.lines().enumerate() {
-        let parsed = parse_line(l).map_err(|message| HilError::Log {
+        let parsed = parse_line(l).map_err(|message| CanLogError::Syntax {
             path: name.to_owned(),
             line: i + 1,
             message,
@@ -223,12 +265,12 @@ pub struct DecodeReport {
 ///
 /// # Errors
 ///
-/// [`HilError::File`] when `out` fails.
+/// [`CanLogError::Write`] when `out` fails.
 pub fn write_jsonl(
     frames: &[LogFrame],
     out: &mut dyn Write,
     out_name: &str,
-) -> Result<(usize, usize), HilError> {
+) -> Result<(usize, usize), CanLogError> {
     let mut first = None;
     let (mut decoded, mut skipped) = (0, 0);
     for f in frames {
@@ -239,7 +281,7 @@ pub fn write_jsonl(
         let t0 = *first.get_or_insert(f.time_us);
         let t_s = f.time_us.saturating_sub(t0) as f64 / 1e6;
         if let Some(l) = line(t_s, &f.frame) {
-            writeln!(out, "{l}").map_err(|source| HilError::File {
+            writeln!(out, "{l}").map_err(|source| CanLogError::Write {
                 path: out_name.to_owned(),
                 source,
             })?;

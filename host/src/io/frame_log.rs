@@ -25,7 +25,16 @@ use railslip_can::{Decoded, Frame, decode_signals};
 use serde::Serialize;
 use serde::ser::SerializeMap;
 
-use crate::hil::HilError;
+/// The frame log's file could not be created or written.
+#[derive(Debug, thiserror::Error)]
+#[error("{path}: {source}")]
+pub struct FrameLogError {
+    /// The log file.
+    pub path: String,
+    /// The error.
+    #[source]
+    pub source: std::io::Error,
+}
 
 /// The signals of a decoded frame, serialised as a JSON object in signal order.
 struct Signals(Decoded);
@@ -93,9 +102,9 @@ impl Recorder {
     ///
     /// # Errors
     ///
-    /// [`HilError::File`] when the file cannot be created.
-    pub fn create(path: &Path) -> Result<Self, HilError> {
-        let file = File::create(path).map_err(|source| HilError::File {
+    /// A [`FrameLogError`] when the file cannot be created.
+    pub fn create(path: &Path) -> Result<Self, FrameLogError> {
+        let file = File::create(path).map_err(|source| FrameLogError {
             path: path.display().to_string(),
             source,
         })?;
@@ -107,7 +116,7 @@ impl Recorder {
                 crate::realtime::leave_plant_cpu();
                 write_all(&rx, BufWriter::new(file))
             })
-            .map_err(|source| HilError::File {
+            .map_err(|source| FrameLogError {
                 path: path.display().to_string(),
                 source,
             })?;
@@ -132,11 +141,11 @@ impl Recorder {
     ///
     /// # Errors
     ///
-    /// [`HilError::File`] for a write error on the writer thread.
-    pub fn finish(mut self) -> Result<u64, HilError> {
+    /// A [`FrameLogError`] for a write error on the writer thread.
+    pub fn finish(mut self) -> Result<u64, FrameLogError> {
         self.tx.take();
         let result = self.writer.take().map(JoinHandle::join);
-        let err = |source| HilError::File {
+        let err = |source| FrameLogError {
             path: self.path.clone(),
             source,
         };

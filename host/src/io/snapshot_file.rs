@@ -22,8 +22,9 @@ use std::path::Path;
 use railslip_core::sim::SnapshotError;
 use railslip_core::sim::snapshot::Crc32;
 
+use super::WriteError;
+use super::atomic_write::write_atomically;
 use crate::HostError;
-use crate::io::atomic_write::write_atomically;
 use crate::plant::Plant;
 use crate::scenario::Scenario;
 
@@ -97,9 +98,9 @@ pub enum SnapshotFileError {
 ///
 /// # Errors
 ///
-/// [`HostError::Write`] when the file cannot be written.
-pub fn save(path: &Path, scenario_toml: &str, plant: &dyn Plant) -> Result<(), HostError> {
-    let bytes = encode(scenario_toml, plant).map_err(|e| HostError::write(path, e))?;
+/// A [`WriteError`] when the file cannot be written.
+pub fn save(path: &Path, scenario_toml: &str, plant: &dyn Plant) -> Result<(), WriteError> {
+    let bytes = encode(scenario_toml, plant).map_err(|e| WriteError::new(path, e))?;
     write_atomically(path, &bytes)
 }
 
@@ -107,15 +108,15 @@ pub fn save(path: &Path, scenario_toml: &str, plant: &dyn Plant) -> Result<(), H
 ///
 /// # Errors
 ///
-/// A [`SnapshotFileError`] (as [`HostError::SnapshotFile`]) naming the file: unreadable,
-/// not a snapshot file, other version, truncated, corrupt, scenario not UTF-8.
-pub fn load(path: &Path) -> Result<(String, Vec<u8>), HostError> {
+/// A [`SnapshotFileError`] naming the file: unreadable, not a snapshot file, other version,
+/// truncated, corrupt, scenario not UTF-8.
+pub fn load(path: &Path) -> Result<(String, Vec<u8>), SnapshotFileError> {
     let name = path.display().to_string();
     let bytes = crate::limits::read_input(path).map_err(|source| SnapshotFileError::Read {
         path: name.clone(),
         source,
     })?;
-    Ok(decode(&bytes, &name)?)
+    decode(&bytes, &name)
 }
 
 /// Reads `path`, builds its scenario's plant and restores the state into it: everything

@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::HostError;
+use super::WriteError;
 
 /// A staging directory beside the output directory, moved into place on success.
 ///
@@ -22,8 +22,8 @@ impl Staging {
     ///
     /// # Errors
     ///
-    /// [`HostError::Write`] naming `target` if its parent cannot be written.
-    pub fn create(target: &Path) -> Result<Self, HostError> {
+    /// A [`WriteError`] naming `target` if its parent cannot be written.
+    pub fn create(target: &Path) -> Result<Self, WriteError> {
         let parent = match target.parent() {
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),
@@ -32,14 +32,14 @@ impl Staging {
             .file_name()
             .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
         if target.exists() && !target.is_dir() {
-            return Err(HostError::write(
+            return Err(WriteError::new(
                 target,
                 std::io::Error::other("exists and is not a directory"),
             ));
         }
-        std::fs::create_dir_all(&parent).map_err(|e| HostError::write(target, e))?;
+        std::fs::create_dir_all(&parent).map_err(|e| WriteError::new(target, e))?;
         let tmp = parent.join(format!(".{name}.partial-{}", std::process::id()));
-        std::fs::create_dir(&tmp).map_err(|e| HostError::write(target, e))?;
+        std::fs::create_dir(&tmp).map_err(|e| WriteError::new(target, e))?;
         Ok(Self {
             tmp,
             target: target.to_path_buf(),
@@ -55,23 +55,23 @@ impl Staging {
     ///
     /// # Errors
     ///
-    /// [`HostError::Write`] if the move fails (the staging directory is then removed).
-    pub fn commit(self) -> Result<(), HostError> {
+    /// A [`WriteError`] if the move fails (the staging directory is then removed).
+    pub fn commit(self) -> Result<(), WriteError> {
         self.move_into_place()
     }
 
-    fn move_into_place(&self) -> Result<(), HostError> {
+    fn move_into_place(&self) -> Result<(), WriteError> {
         if !self.target.exists() {
             return std::fs::rename(&self.tmp, &self.target)
-                .map_err(|e| HostError::write(&self.target, e));
+                .map_err(|e| WriteError::new(&self.target, e));
         }
-        let entries = std::fs::read_dir(&self.tmp).map_err(|e| HostError::write(&self.tmp, e))?;
+        let entries = std::fs::read_dir(&self.tmp).map_err(|e| WriteError::new(&self.tmp, e))?;
         for entry in entries {
-            let entry = entry.map_err(|e| HostError::write(&self.tmp, e))?;
+            let entry = entry.map_err(|e| WriteError::new(&self.tmp, e))?;
             let to = self.target.join(entry.file_name());
-            std::fs::rename(entry.path(), &to).map_err(|e| HostError::write(&to, e))?;
+            std::fs::rename(entry.path(), &to).map_err(|e| WriteError::new(&to, e))?;
         }
-        std::fs::remove_dir(&self.tmp).map_err(|e| HostError::write(&self.tmp, e))
+        std::fs::remove_dir(&self.tmp).map_err(|e| WriteError::new(&self.tmp, e))
     }
 
     /// Removes the staging directory and everything in it.

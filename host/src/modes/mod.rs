@@ -27,8 +27,8 @@ pub mod linearise;
 
 use nalgebra::Complex;
 use railslip_core::contact::stick_slip::Adhesion;
-use railslip_core::sim::Simulation;
 use railslip_core::sim::state_vector::StickHold;
+use railslip_core::sim::{Simulation, StepError};
 use railslip_core::wagon::body_loads::mass_diagonal;
 use serde::Serialize;
 
@@ -145,8 +145,8 @@ pub struct ModesResult {
 /// # Errors
 ///
 /// [`HostError::Usage`] for a station off the alignment or a band that is not one;
-/// the scenario's errors; [`HostError::Simulation`] when the run diverges or the
-/// eigenproblem fails.
+/// the scenario's errors; [`HostError::Simulation`] when the run diverges,
+/// [`HostError::Modes`] when the eigenproblem fails.
 pub fn analyse(scenario: &Scenario, opts: &ModesOptions) -> Result<ModesResult, HostError> {
     check(scenario, opts)?;
     match scenario.spec.modes {
@@ -203,8 +203,7 @@ pub fn run_to<const M: usize, const S: usize>(
     scenario: &str,
 ) -> Result<(), HostError> {
     while sim.state().distance_m < at_m {
-        sim.step()
-            .map_err(|e| simulation_error(scenario, &e.to_string()))?;
+        sim.step().map_err(|e| step_error(scenario, e))?;
     }
     Ok(())
 }
@@ -232,15 +231,14 @@ pub fn dodge_window_jump<const M: usize, const S: usize>(
 ) -> Result<(), HostError> {
     for _ in 0..MAX_JUMP_DODGES {
         let mut next = sim.clone();
-        next.step()
-            .map_err(|e| simulation_error(scenario, &e.to_string()))?;
+        next.step().map_err(|e| step_error(scenario, e))?;
         if next.track().state().jumps == sim.track().state().jumps {
             return Ok(());
         }
         *sim = next;
         hold(sim, regime);
     }
-    Err(simulation_error(
+    Err(modes_error(
         scenario,
         "the track window jumps in every step near the station",
     ))
@@ -250,7 +248,7 @@ pub fn dodge_window_jump<const M: usize, const S: usize>(
 ///
 /// # Errors
 ///
-/// The eigenproblem's failure, as [`HostError::Simulation`].
+/// The eigenproblem's failure, as [`HostError::Modes`].
 pub fn modes_of<const M: usize, const S: usize>(
     sim: &Simulation<M, S>,
     lin: &Linearisation,
@@ -260,7 +258,7 @@ pub fn modes_of<const M: usize, const S: usize>(
     let two_pi = 2.0 * std::f64::consts::PI;
     let keep = |l: Complex<f64>| l.im > 0.0 && (from_hz..=to_hz).contains(&(l.im / two_pi));
     let pairs = eigen::eigenpairs(&lin.jacobian, lin.step_s, keep)
-        .map_err(|e| simulation_error(scenario, &e.to_string()))?;
+        .map_err(|e| modes_error(scenario, &e.to_string()))?;
     let wagon_mass = mass_diagonal(&sim.params().wagon);
     let track_mass = groups::track_masses(sim.track());
     let high = left_is_high(sim.params());
@@ -292,8 +290,7 @@ fn analyse_sized<const M: usize>(
     let run = sim.output().wheels.map(|w| w.adhesion);
     hold(&mut sim, opts.contact);
     dodge_window_jump(&mut sim, opts.contact, name)?;
-    let lin =
-        linearise(&sim, &opts.perturbation).map_err(|e| simulation_error(name, &e.to_string()))?;
+    let lin = linearise(&sim, &opts.perturbation).map_err(|e| step_error(name, e))?;
     let modes = modes_of(&sim, &lin, (opts.from_hz, opts.to_hz), name)?;
     let p = sim.params();
     let station_m = sim.state().distance_m;
@@ -334,8 +331,16 @@ fn analyse_sized<const M: usize>(
     })
 }
 
-fn simulation_error(scenario: &str, message: &str) -> HostError {
+fn step_error(scenario: &str, source: StepError) -> HostError {
     HostError::Simulation {
+        scenario: scenario.to_owned(),
+        context: String::new(),
+        source,
+    }
+}
+
+fn modes_error(scenario: &str, message: &str) -> HostError {
+    HostError::Modes {
         scenario: scenario.to_owned(),
         message: message.to_owned(),
     }

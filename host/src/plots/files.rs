@@ -82,8 +82,5 @@ fn draw_error(path: &Path, message: String) -> HostError {
 }
 
 fn write(path: &Path, bytes: &[u8]) -> Result<(), HostError> {
-    std::fs::write(path, bytes).map_err(|source| HostError::Write {
-        path: path.display().to_string(),
-        source,
-    })
+    std::fs::write(path, bytes).map_err(|source| HostError::write(path, source))
 }

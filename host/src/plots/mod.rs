@@ -65,10 +65,7 @@ pub fn build_figures(series: &RunSeries) -> Result<Vec<Figure>, PlotError> {
 /// [`HostError::Write`] if `dir` or a file cannot be written.
 pub fn write_figures(dir: &Path, series: &RunSeries) -> Result<Vec<PathBuf>, HostError> {
     let figures = build_figures(series)?;
-    std::fs::create_dir_all(dir).map_err(|source| HostError::Write {
-        path: dir.display().to_string(),
-        source,
-    })?;
+    std::fs::create_dir_all(dir).map_err(|source| HostError::write(dir, source))?;
     let mut paths = Vec::with_capacity(2 * figures.len());
     for figure in &figures {
         paths.extend(write_figure(dir, figure)?);

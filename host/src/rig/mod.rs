@@ -16,13 +16,15 @@
 //! simulation, so they are counted but not recorded; frames of other nodes are counted and
 //! ignored.
 
+mod error;
+
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use railslip_can::frame::{CONTACT, POINT, Status, encode_friction, encode_sync, ids};
 use railslip_can::{Format, Frame, FrameId, Transport, decode_signals};
 use serde::Serialize;
 
-use crate::hil::HilError;
+pub use self::error::RigError;
 use crate::hil::pacing::now_ns;
 use crate::io::frame_log::Recorder;
 
@@ -109,14 +111,14 @@ impl RigReport {
 ///
 /// # Errors
 ///
-/// [`HilError::Timeout`] when the plant does not answer, [`HilError::Bus`] for bus
-/// failures, [`HilError::Fault`] when the plant reports one.
+/// [`RigError::Timeout`] when the plant does not answer, [`RigError::Bus`] for bus
+/// failures, [`RigError::Fault`] when the plant reports one.
 pub fn run<T: Transport>(
     config: &RigConfig,
     mut bus: T,
     recorder: Option<Recorder>,
     stop: &AtomicBool,
-) -> Result<RigReport, HilError> {
+) -> Result<RigReport, RigError> {
     let mut rig = Rig {
         config,
         bus: &mut bus,
@@ -139,7 +141,7 @@ struct Rig<'a, T: Transport> {
 }
 
 impl<T: Transport> Rig<'_, T> {
-    fn run(&mut self, stop: &AtomicBool) -> Result<(), HilError> {
+    fn run(&mut self, stop: &AtomicBool) -> Result<(), RigError> {
         self.wait_ready(stop)?;
         for k in 1..=self.config.syncs {
             if stop.load(Ordering::Relaxed) {
@@ -150,7 +152,7 @@ impl<T: Transport> Rig<'_, T> {
             self.report.syncs += 1;
             if status.fault {
                 self.report.plant_fault = true;
-                return Err(HilError::Fault(format!(
+                return Err(RigError::Fault(format!(
                     "the plant reported a fault at step {}",
                     status.step
                 )));
@@ -169,7 +171,7 @@ impl<T: Transport> Rig<'_, T> {
         now_ns() + (seconds * 1e9) as u64
     }
 
-    fn wait_ready(&mut self, stop: &AtomicBool) -> Result<(), HilError> {
+    fn wait_ready(&mut self, stop: &AtomicBool) -> Result<(), RigError> {
         let until = Self::deadline(self.config.wait_s);
         while now_ns() < until && !stop.load(Ordering::Relaxed) {
             if let Some(f) = self.receive(50_000)?
@@ -179,14 +181,14 @@ impl<T: Transport> Rig<'_, T> {
                 return Ok(());
             }
         }
-        Err(HilError::Timeout {
+        Err(RigError::Timeout {
             what: format!("the plant's first STATUS on {}", self.config.iface),
             seconds: self.config.wait_s,
         })
     }
 
     /// Collects one period's answer up to its closing `STATUS`.
-    fn answer(&mut self, stop: &AtomicBool) -> Result<Status, HilError> {
+    fn answer(&mut self, stop: &AtomicBool) -> Result<Status, RigError> {
         let until = Self::deadline(self.config.answer_timeout_s);
         let mut seen = [0u8; 8];
         let mut seen_points = [0u8; 16];
@@ -231,7 +233,7 @@ impl<T: Transport> Rig<'_, T> {
                 self.report.foreign_frames += 1;
             }
         }
-        Err(HilError::Timeout {
+        Err(RigError::Timeout {
             what: format!("the answer to SYNC {}", self.report.syncs + 1),
             seconds: self.config.answer_timeout_s,
         })
@@ -280,16 +282,16 @@ impl<T: Transport> Rig<'_, T> {
         }
     }
 
-    fn receive(&mut self, timeout_us: u32) -> Result<Option<Frame>, HilError> {
+    fn receive(&mut self, timeout_us: u32) -> Result<Option<Frame>, RigError> {
         self.bus
             .receive_within(timeout_us)
-            .map_err(|e| HilError::Bus {
+            .map_err(|e| RigError::Bus {
                 iface: self.config.iface.clone(),
                 message: e.to_string(),
             })
     }
 
-    fn send(&mut self, frame: &Frame) -> Result<(), HilError> {
+    fn send(&mut self, frame: &Frame) -> Result<(), RigError> {
         // A rig sends a frame per period: wait out a full queue rather than drop.
         for _ in 0..1000 {
             match self.bus.send(frame) {
@@ -298,14 +300,14 @@ impl<T: Transport> Rig<'_, T> {
                     crate::hil::pacing::sleep_until(now_ns() + 100_000)
                 }
                 Err(railslip_can::SendError::Other(e)) => {
-                    return Err(HilError::Bus {
+                    return Err(RigError::Bus {
                         iface: self.config.iface.clone(),
                         message: e.to_string(),
                     });
                 }
             }
         }
-        Err(HilError::Bus {
+        Err(RigError::Bus {
             iface: self.config.iface.clone(),
             message: "transmit queue stayed full for 0.1 s".into(),
         })

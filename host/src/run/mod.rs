@@ -239,9 +239,10 @@ pub fn simulate(
     let report_every = (total_steps / 200).max(1);
     for k in 0..total_steps {
         let before_m = plant.output().distance_m;
-        let out = plant.step().map_err(|e| HostError::Simulation {
+        let out = plant.step().map_err(|source| HostError::Simulation {
             scenario: scenario.name.clone(),
-            message: format!("{e} (step {}, car body at {before_m:.2} m)", k + 1),
+            context: format!(" (step {}, car body at {before_m:.2} m)", k + 1),
+            source,
         })?;
         let ds = out.speed_mps * h;
         for (i, (s, w)) in stats.iter_mut().zip(out.wheels.iter()).enumerate() {

@@ -69,6 +69,6 @@ impl Manifest {
         self.cases.sort_by_key(|c| c.case);
         let text = serde_json::to_string_pretty(self)
             .map_err(|e| HostError::write(path, std::io::Error::other(e)))?;
-        write_atomically(path, text.as_bytes())
+        Ok(write_atomically(path, text.as_bytes())?)
     }
 }

@@ -116,5 +116,5 @@ pub fn write(path: &Path, header: &str, rows: &mut [(usize, String)]) -> Result<
         text.push_str(line);
         text.push('\n');
     }
-    write_atomically(path, text.as_bytes())
+    Ok(write_atomically(path, text.as_bytes())?)
 }
