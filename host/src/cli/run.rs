@@ -16,8 +16,6 @@ use crate::io::snapshot_file;
 use crate::io::staging::Staging;
 use crate::plant::Plant;
 use crate::plots::{self, RunSeries};
-use crate::run::stations::{CurveStations, wheelset_offsets_m};
-use crate::run::time_series::{CREEP_FORCE_FACTOR, POINT_CREEP_FORCE_FACTOR, SATURATION_VALUE};
 use crate::run::{RunOptions, RunPlan, RunResult, Summary, simulate};
 use crate::scenario::Scenario;
 use crate::show::num;
@@ -201,22 +199,16 @@ pub fn write_outputs(
     write_file(&csv_path, &csv)?;
     if figures {
         let r = &result.series;
-        let p = &scenario.params;
-        let stations = CurveStations::of(p);
-        let offsets = wheelset_offsets_m(p);
+        let (stations, offsets) = (&result.stations, &result.wheelset_offsets_m);
         let series = RunSeries {
             scenario: &scenario.name,
             distance_m: &r.distance_m,
             sample_hz: r.sample_hz,
             speed_mps: result.summary.speed_m_s,
-            creep_force_factor: core::array::from_fn(|i| {
-                r.wheels[i][CREEP_FORCE_FACTOR].as_slice()
-            }),
-            saturation_value: core::array::from_fn(|i| r.wheels[i][SATURATION_VALUE].as_slice()),
-            point_creep_force_factor: core::array::from_fn(|i| {
-                POINT_CREEP_FORCE_FACTOR.map(|c| r.wheels[i][c].as_slice())
-            }),
-            direction: p.curve.direction,
+            creep_force_factor: core::array::from_fn(|i| r.creep_force_factor(i)),
+            saturation_value: core::array::from_fn(|i| r.saturation_value(i)),
+            point_creep_force_factor: core::array::from_fn(|i| r.point_creep_force_factor(i)),
+            direction: scenario.params.curve.direction,
             curve_body_m: core::array::from_fn(|w| {
                 (
                     stations.arc_start_m - offsets[w],

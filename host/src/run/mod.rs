@@ -199,6 +199,11 @@ pub struct RunResult {
     pub plant: Box<dyn Plant>,
     /// Per wheel, the arc series of the creep force factor at `summary.analysis_hz`.
     pub arc_series: Vec<Vec<f64>>,
+    /// The stations of the curve the run covered.
+    pub stations: CurveStations,
+    /// Each wheelset's station offset from the car body's centre, m
+    /// ([`wheelset_offsets_m`]).
+    pub wheelset_offsets_m: [f64; 4],
 }
 
 /// Steps `scenario` and summarises; `progress` gets the fraction done (0–1) now and then.
@@ -305,5 +310,7 @@ pub fn simulate(
         series,
         plant,
         arc_series,
+        stations,
+        wheelset_offsets_m: offsets,
     })
 }

@@ -40,12 +40,14 @@ pub const COLUMNS: usize = 6 + 2 * POINT_COLUMNS;
 /// Columns per contact point.
 const POINT_COLUMNS: usize = 8;
 
+// NOTE: the indices follow `wheel_values` and `WHEEL_COLUMNS`; readers go through the
+// named accessors of `TimeSeries`, so only this file knows them.
 /// Index of the wheel's creep force factor in [`WHEEL_COLUMNS`].
-pub const CREEP_FORCE_FACTOR: usize = 3;
+const CREEP_FORCE_FACTOR: usize = 3;
 /// Index of the wheel's saturation value.
-pub const SATURATION_VALUE: usize = 4;
+const SATURATION_VALUE: usize = 4;
 /// Index of each point's creep force factor (tread, flange).
-pub const POINT_CREEP_FORCE_FACTOR: [usize; 2] = [9, 9 + POINT_COLUMNS];
+const POINT_CREEP_FORCE_FACTOR: [usize; 2] = [6 + 3, 6 + POINT_COLUMNS + 3];
 
 fn flag(a: Adhesion) -> f64 {
     f64::from(u8::from(matches!(a, Adhesion::Slip)))
@@ -119,6 +121,21 @@ impl TimeSeries {
         }
     }
 
+    /// Wheel `wheel`'s creep force factor (order 1L, 1R, …).
+    pub fn creep_force_factor(&self, wheel: usize) -> &[f64] {
+        &self.wheels[wheel][CREEP_FORCE_FACTOR]
+    }
+
+    /// Wheel `wheel`'s saturation value.
+    pub fn saturation_value(&self, wheel: usize) -> &[f64] {
+        &self.wheels[wheel][SATURATION_VALUE]
+    }
+
+    /// Wheel `wheel`'s creep force factor at each contact point: tread, flange.
+    pub fn point_creep_force_factor(&self, wheel: usize) -> [&[f64]; 2] {
+        POINT_CREEP_FORCE_FACTOR.map(|c| self.wheels[wheel][c].as_slice())
+    }
+
     /// Number of samples.
     pub fn len(&self) -> usize {
         self.time_s.len()
@@ -168,4 +185,19 @@ pub fn wheel_label(i: usize) -> String {
         i / 2 + 1,
         if i.is_multiple_of(2) { 'l' } else { 'r' }
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_accessors_read_the_columns_they_are_named_for() {
+        assert_eq!(WHEEL_COLUMNS[CREEP_FORCE_FACTOR], "creep_force_factor");
+        assert_eq!(WHEEL_COLUMNS[SATURATION_VALUE], "saturation_value");
+        assert_eq!(
+            POINT_CREEP_FORCE_FACTOR.map(|c| WHEEL_COLUMNS[c]),
+            ["tread_creep_force_factor", "flange_creep_force_factor"]
+        );
+    }
 }
