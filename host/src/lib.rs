@@ -1,11 +1,4 @@
-//! # railslip (host library)
-//!
-//! Everything the `railslip` CLI does is a public function here, so that tests call the
-//! same code the user runs. All I/O, parsing, clocks and threads live in this crate; the
-//! physics lives in [`railslip_core`].
-//!
-//! Data flows one way: a scenario gives the parameters and the contact table; the plant
-//! steps them; the drivers run it; analysis reads what it outputs; the sinks write files.
+#![doc = include_str!("../README.md")]
 //!
 //! ## Modules, by what they own
 //!

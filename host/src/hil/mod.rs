@@ -8,7 +8,7 @@
 //!     the plant answers with that period's frames, so the stream is reproducible.
 //! - [`session`]: what both modes share: commands in between steps, bad frames counted,
 //!   publishing with retry of a full transmit queue.
-//! - [`Recorder`](crate::io::frame_log::Recorder) logs the frames (`--record`).
+//! - [`crate::io::frame_log::Recorder`] logs the frames (`--record`).
 //! - [`pacing`]: the monotonic clock, absolute-deadline sleep and the jitter histogram.
 //! - [`command_latency`]: from a `CMD_FRICTION` taken in to the first contact frame that
 //!   reflects it.

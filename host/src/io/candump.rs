@@ -1,10 +1,15 @@
 //! Reading `candump -L` logs, and `railslip decode`: the frames of a capture in the
-//! JSON-lines form of `--record` ([`super::record`]).
+//! JSON-lines form of `--record` ([`super::frame_log`]).
 //!
-//! Grammar (can-utils `lib.h`, `parse_canframe`): a record is `(<sec>.<usec>) <iface>
-//! <frame>`, where `<frame>` is `<id>#<hex>` (classic; 3 hex digits for an 11-bit id, 8 for a
-//! 29-bit one; `.` separators allowed; an optional `_<dlc>` suffix), `<id>#R[<len>]`
-//! (remote) or `<id>##<flags><hex>` (CAN FD, flags nibble BRS = 1, ESI = 2). Error frames
+//! Grammar (can-utils `lib.h`, `parse_canframe`): a record is
+//!
+//! ```text
+//! (<sec>.<usec>) <iface> <frame>
+//! ```
+//!
+//! where `<frame>` is `<id>#<hex>` (classic; 3 hex digits for an 11-bit id, 8 for a 29-bit
+//! one; `.` separators allowed; an optional `_<dlc>` suffix), `<id>#R[<len>]` (remote) or
+//! `<id>##<flags><hex>` (CAN FD, flags nibble BRS = 1, ESI = 2). Error frames
 //! (`CAN_ERR_FLAG` in the id) are not railslip frames and are skipped with the others.
 
 use std::io::Write;
