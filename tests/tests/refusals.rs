@@ -1,7 +1,7 @@
 //! Bad input refused as the README promises: exit code 2, exactly one short line on stderr
 //! naming the key or flag (with file and line where there is one), nothing on stdout, and
-//! nothing left on disk. One test per class of input; each case is a regression of issue 16
-//! (a panic, an abort on a huge allocation, a late or misnamed refusal).
+//! nothing left on disk. One test per class of input; each case guards against a panic, an abort
+//! on a huge allocation, or a late or misnamed refusal.
 
 use std::path::{Path, PathBuf};
 

@@ -19,8 +19,8 @@
 //!
 //! SOURCE: the steady-state curving of a rigid two-axle bogie, as in Boocock (1969,
 //! "Steady-state motion of railway vehicles on curved track", J. Mech. Eng. Sci. 11) and
-//! Wickens (2003, "Fundamentals of rail vehicle dynamics", ch. 8) [L]; the form and the
-//! 5.8–6.4 mm range for R 240 m are issue 14's. Linear creep, small angles, no cant
+//! Wickens (2003, "Fundamentals of rail vehicle dynamics", ch. 8) [L]; 5.8–6.4 mm is the
+//! acceptance range on R 240 m for a coned tread. Linear creep, small angles, no cant
 //! deficiency force, no flange contact: a three-piece bogie that warps needs more.
 //!
 //! Units: SI (m). Sign: the requirement is a magnitude; the table's Δr is left minus

@@ -298,10 +298,10 @@ fn rigid_bogie(t: &BuiltTable, outer: Side) -> (f64, curving::Reach) {
 
 #[test]
 fn worn_pair_meets_the_rigid_bogie_requirement_continuously() {
-    // Issue 14: the worn pair must reach Δr_req = 2·r0·(b0 + (C22/C11)·l²/b0)/R on R 240 m
+    // The worn pair must reach Δr_req = 2·r0·(b0 + (C22/C11)·l²/b0)/R on R 240 m
     // on the tread, with no jump of the contact and no flange or second point, before the
-    // flange root (criterion: `curving` module docs, fixed before the check). The issue
-    // quotes 5.8–6.4 mm for a coned tread; C22/C11 of the worn tread's flatter ellipse
+    // flange root (criterion: `curving` module docs, fixed before the check). The
+    // acceptance range 5.8–6.4 mm is for a coned tread; C22/C11 of the worn tread's flatter ellipse
     // gives less, 5.0–6.5 mm is accepted as the requirement's own sanity range.
     let t = shipped("worn");
     for outer in Side::BOTH {
