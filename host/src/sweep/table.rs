@@ -6,7 +6,7 @@ use std::path::Path;
 
 use super::plan::Param;
 use crate::HostError;
-use crate::atomic_write::write_atomically;
+use crate::io::atomic_write::write_atomically;
 use crate::run::Summary;
 
 /// Per-wheel columns, after the wheel's `ws{n}_{high|low}_` prefix.
@@ -116,5 +116,5 @@ pub fn write(path: &Path, header: &str, rows: &mut [(usize, String)]) -> Result<
         text.push_str(line);
         text.push('\n');
     }
-    write_atomically(path, text.as_bytes())
+    Ok(write_atomically(path, text.as_bytes())?)
 }
