@@ -37,6 +37,7 @@ use railslip::sweep::plan::{Param, SCENARIO_KEY, cases};
 use railslip_can::frame::{Control, Status, decode_sync, encode_control, encode_sync};
 use railslip_can::{Format, Frame, FrameId, StandardId, decode, decode_signals};
 use railslip_core::contact::table::ContactTable;
+use railslip_core::sim::SnapshotError;
 use railslip_core::sim::snapshot::{CRC_OFFSET, FORMAT_VERSION, HEADER_LEN, MAGIC, checksum};
 
 /// An entry function.
@@ -193,12 +194,54 @@ pub fn scenario_toml(data: &[u8]) {
         Err(e) => return one_line(&e.to_string()),
     }
     if let Some(table) = builtin_table(&s.spec.wheel_profile, &s.spec.rail_profile) {
+        // NOTE: `build_on` is 20 to 80 ms, a hundred times the rest; its success depends
+        // only on the table and on what `plant::build` takes (modes, parameters), so a set
+        // that built before builds again and is not built twice. A refusal is built every
+        // time: its message also names keys and lines of this input.
+        let key = format!(
+            "{}|{}|{}|{:?}",
+            s.spec.wheel_profile, s.spec.rail_profile, s.spec.modes, s.params
+        );
+        if BUILT.contains(key.as_bytes()) {
+            return;
+        }
         match s.build_on(table) {
-            Ok(plant) => assert_eq!(plant.modes(), s.spec.modes),
+            Ok(plant) => {
+                assert_eq!(plant.modes(), s.spec.modes);
+                BUILT.insert(key.into_bytes());
+            }
             Err(e) => one_line(&e.to_string()),
         }
     }
 }
+
+/// The newest [`Seen::CAPACITY`] keys a target has met: what it need not check twice.
+struct Seen(Mutex<Vec<Vec<u8>>>);
+
+impl Seen {
+    const CAPACITY: usize = 64;
+
+    const fn new() -> Self {
+        Self(Mutex::new(Vec::new()))
+    }
+
+    fn contains(&self, key: &[u8]) -> bool {
+        let keys = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        keys.iter().any(|k| k == key)
+    }
+
+    fn insert(&self, key: Vec<u8>) {
+        let mut keys = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        if keys.len() == Self::CAPACITY {
+            keys.remove(0);
+        }
+        keys.push(key);
+    }
+}
+
+/// The configurations [`scenario_toml`] built: profiles, modes and the parameters'
+/// `Debug` (which tells every bit of a float apart).
+static BUILT: Seen = Seen::new();
 
 /// The contact table of a pair of built-in profiles, built on first use.
 fn builtin_table(wheel: &str, rail: &str) -> Option<&'static ContactTable> {
@@ -262,15 +305,21 @@ pub fn profile(data: &[u8]) {
 /// - other: a core snapshot, header and all.
 ///
 /// A core snapshot is restored into a paper-240m plant of 32 modes; one that restores is
-/// stepped once, and the plant is then put back to its reference state.
+/// stepped once. Without feature `afl` the plant is then put back to its reference state,
+/// which checks that the step left its configuration alone.
 pub fn snapshot(data: &[u8]) {
     let Some((&form, rest)) = data.split_first() else {
         return;
     };
     let file = |bytes: &[u8]| match snapshot_file::decode(bytes, "s.snap") {
         Ok((text, core)) => {
-            if let Err(e) = Scenario::parse(&text, "s.snap (embedded scenario)") {
-                one_line(&e.to_string());
+            // NOTE: the parse depends only on the text, which a fuzzer mutating the core
+            // snapshot's bytes leaves as it was: a text read before is not read again.
+            if !PARSED.contains(text.as_bytes()) {
+                if let Err(e) = Scenario::parse(&text, "s.snap (embedded scenario)") {
+                    one_line(&e.to_string());
+                }
+                PARSED.insert(text.into_bytes());
             }
             restore(&core);
         }
@@ -284,11 +333,7 @@ pub fn snapshot(data: &[u8]) {
             file(&b);
         }
         2 => {
-            let (_, plant) = reference();
-            let hash = plant
-                .lock()
-                .unwrap_or_else(|e| e.into_inner())
-                .config_hash();
+            let hash = reference().hash;
             let mut head = [0_u8; HEADER_LEN];
             head[..4].copy_from_slice(&MAGIC);
             head[4..6].copy_from_slice(&FORMAT_VERSION.to_le_bytes());
@@ -308,26 +353,69 @@ pub fn snapshot(data: &[u8]) {
 }
 
 fn restore(core: &[u8]) {
-    let (good, plant) = reference();
-    let mut plant = plant.lock().unwrap_or_else(|e| e.into_inner());
+    // NOTE: what follows depends only on these bytes: the plant's configuration is fixed,
+    // and a restore is all or nothing and replaces everything a step changes (state, track
+    // state and its pending load, fault, output), so each input meets the same plant
+    // whatever the one before left. Past the header checks it costs a configuration hash
+    // (the contact table's 50 KiB, most of an input's time), and a fuzzer mutating the
+    // scenario text of a snapshot file meets the same core snapshot over and over: one
+    // checked before is not checked again.
+    if RESTORED.contains(core) {
+        return;
+    }
+    let reference = reference();
+    let mut plant = reference.plant.lock().unwrap_or_else(|e| e.into_inner());
     match plant.restore(core) {
         Ok(()) => {
             // NOTE: a restored state is one `step()` relies on; it may fault, never panic.
             let _ = plant.step();
-            plant
-                .restore(good)
-                .expect("the reference snapshot restores");
+            // NOTE: putting the reference back checks that a step leaves the configuration
+            // alone, at the cost of one more configuration hash: the corpus replay and
+            // proptest (`cargo test`) check it, the AFL binaries (feature `afl`) do not.
+            if !cfg!(feature = "afl") {
+                plant
+                    .restore(&reference.bytes)
+                    .expect("the reference snapshot restores");
+            }
         }
-        Err(e) => one_line(&e.to_string()),
+        Err(e) => {
+            one_line(&e.to_string());
+            // NOTE: the refusals before the hash are cheap; remembering them would push out
+            // the snapshots worth remembering.
+            if !matches!(
+                e,
+                SnapshotError::Config { .. }
+                    | SnapshotError::Malformed
+                    | SnapshotError::Invalid { .. }
+            ) {
+                return;
+            }
+        }
     }
+    RESTORED.insert(core.to_vec());
 }
 
-type SharedPlant = Mutex<Box<dyn Plant>>;
+/// The core snapshots [`snapshot`] restored, or refused past the header checks.
+static RESTORED: Seen = Seen::new();
 
-/// The reference core snapshot (paper-240m at 32 modes after 20 steps) and its plant.
-pub fn reference() -> (&'static [u8], &'static SharedPlant) {
-    static CELL: OnceLock<(Vec<u8>, SharedPlant)> = OnceLock::new();
-    let (bytes, plant) = CELL.get_or_init(|| {
+/// The embedded scenarios [`snapshot`] parsed.
+static PARSED: Seen = Seen::new();
+
+/// The plant every core snapshot is restored into, with what the target needs of it.
+pub struct Reference {
+    /// The core snapshot of the plant (paper-240m at 32 modes) after 20 steps.
+    pub bytes: Vec<u8>,
+    /// The plant's configuration hash, for the header of form 2: computed once, since it
+    /// hashes the whole contact table.
+    pub hash: u64,
+    /// The plant.
+    pub plant: Mutex<Box<dyn Plant>>,
+}
+
+/// The reference plant of [`snapshot`], built on first use.
+pub fn reference() -> &'static Reference {
+    static CELL: OnceLock<Reference> = OnceLock::new();
+    CELL.get_or_init(|| {
         let s = Scenario::parse(REFERENCE_SCENARIO, "reference.toml").expect("reference");
         let mut plant = s.build().expect("the reference plant builds");
         for _ in 0..20 {
@@ -336,9 +424,12 @@ pub fn reference() -> (&'static [u8], &'static SharedPlant) {
         let mut buf = vec![0; plant.snapshot_len()];
         let n = plant.snapshot(&mut buf).expect("snapshot");
         buf.truncate(n);
-        (buf, Mutex::new(plant))
-    });
-    (bytes, plant)
+        Reference {
+            bytes: buf,
+            hash: plant.config_hash(),
+            plant: Mutex::new(plant),
+        }
+    })
 }
 
 /// The scenario of [`reference`]: paper-240m with the real-time plant's 32 modes (the
