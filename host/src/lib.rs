@@ -43,6 +43,7 @@
 //! - [`cli`]: the argument structure and one handler per command.
 //! - [`error`]: [`HostError`], what a command fails with, and its exit code.
 //! - [`parallel`]: the worker pool of sweeps and the report.
+//! - [`panic_guard`]: third-party calls that can panic on hostile input, made refusals.
 //! - [`show`]: how numbers and input appear in messages (one short line).
 //! - [`tools`]: design tools that generated shipped files (the constructed profiles).
 
@@ -57,6 +58,7 @@ pub mod hil;
 pub mod io;
 pub mod limits;
 pub mod modes;
+pub mod panic_guard;
 pub mod parallel;
 pub mod plant;
 pub mod plots;

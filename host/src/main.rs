@@ -13,6 +13,10 @@ fn main() -> ExitCode {
     // NOTE: one line, as for any other error. The panic still unwinds, so every staging
     // directory and temporary file on the way is removed by its drop guard before exit.
     std::panic::set_hook(Box::new(|info| {
+        // NOTE: a panic that `panic_guard::catch` turns into a refusal is not an error.
+        if railslip::panic_guard::is_quiet() {
+            return;
+        }
         let what = info
             .payload()
             .downcast_ref::<&str>()

@@ -391,3 +391,22 @@ fn endless_input_files_are_refused_at_the_input_limit() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A scenario on which toml_edit's parser panics (found by fuzzing `scenario_toml`): a
+/// refusal like any malformed TOML, exit 2 and one line, not an internal error.
+#[test]
+fn a_document_the_toml_parser_panics_on_is_refused() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let file = root.join("fuzz/corpus/scenario_toml/crash-toml-edit-suffix");
+    let out = std::env::temp_dir().join(format!("railslip-toml-panic-{}", std::process::id()));
+    let err = railslip_tests::railslip_rejects(&[
+        "run",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(err.contains("not TOML that the parser can read"), "{err}");
+    assert!(!err.contains("internal error"), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(!out.exists());
+}

@@ -114,7 +114,16 @@ impl Scenario {
     /// Malformed TOML, an unknown key (with the nearest valid one), a value of the wrong
     /// type or out of range, or μk > μs; each with the line and key.
     pub fn parse(text: &str, origin: &str) -> Result<Self, ScenarioError> {
-        let doc = toml_edit::Document::parse(text).map_err(|e| {
+        let parsed =
+            crate::panic_guard::catch(|| toml_edit::Document::parse(text)).ok_or_else(|| {
+                ScenarioError::whole(
+                    origin,
+                    "not TOML that the parser can read (toml_edit gave up on it); check the \
+                     file's syntax"
+                        .to_string(),
+                )
+            })?;
+        let doc = parsed.map_err(|e| {
             let at = e.span().map_or(0, |s| s.start);
             let line = error::line_of(text, at);
             let column = at - text[..at.min(text.len())].rfind('\n').map_or(0, |n| n + 1) + 1;
