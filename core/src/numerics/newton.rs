@@ -17,9 +17,18 @@ impl<const N: usize> Held<N> {
     pub const NONE: Self = Self([false; N]);
 
     /// `r` with the held components set to zero.
-    pub fn free(&self, mut r: [f64; N]) -> [f64; N] {
+    pub fn free(&self, r: [f64; N]) -> [f64; N] {
+        self.keep(r, false)
+    }
+
+    /// `r` with only the held components kept: the forces that hold them.
+    pub fn holding(&self, r: [f64; N]) -> [f64; N] {
+        self.keep(r, true)
+    }
+
+    fn keep(&self, mut r: [f64; N], held: bool) -> [f64; N] {
         for (x, &h) in r.iter_mut().zip(self.0.iter()) {
-            if h {
+            if h != held {
                 *x = 0.0;
             }
         }

@@ -29,6 +29,7 @@ use crate::contact::stick_slip::StickSlipState;
 use crate::contact::table::CENTRE;
 use crate::contact::wheel::{ContactConditions, RailMotion, StaticContact, WheelForces};
 use crate::numerics::cg;
+use crate::numerics::newton::largest;
 use crate::track::{ModalTrack, ModalVector, RailLoad};
 use crate::wagon::assembly::{ElementState, element_forces};
 use crate::wagon::body_loads::{body_loads, gyroscopic_loads};
@@ -97,16 +98,24 @@ pub(super) fn settle<const MODES: usize, const SUPPORTS: usize>(
     // unbounded. Such a start holds the wheelsets' guidance and releases it at the first
     // step, so the lead-in settles the wheelsets as a released wagon's would.
     let (q, start) = match solve(&mut ws, &Held::NONE) {
-        Ok((q, _)) => (q, StaticStart::Free),
+        Ok((q, _)) => (q, None),
         Err(free_error) => {
             let held = Held::wheelset_guidance();
             let (q, _) = solve(&mut ws, &held).map_err(|_| ConfigError::Statics(free_error))?;
-            let (held_force_n, at) = largest_held(&held, &residual(sim, &q).0);
-            (q, StaticStart::Released { held_force_n, at })
+            (q, Some(held))
         }
     };
-    sim.start = start;
-    let (_, loads) = residual(sim, &q);
+    let (r, loads) = residual(sim, &q);
+    sim.start = match start {
+        None => StaticStart::Free,
+        Some(held) => {
+            let (held_force_n, at) = largest(&held.holding(r));
+            StaticStart::Released {
+                held_force_n,
+                at: DofIndex::new(at).unwrap_or(dof::carbody(dof::Axis::X)),
+            }
+        }
+    };
     let xs = sim_contact_x(sim);
     solve_track_statics(&mut sim.track, xs, &loads);
     anchor_to_deflected_rails(sim, &q);
@@ -203,20 +212,6 @@ pub enum StaticStart {
         /// The DOF it acts on.
         at: DofIndex,
     },
-}
-
-/// The largest held component of `r` and its DOF.
-fn largest_held(held: &Held, r: &[f64; WAGON_DOF]) -> (f64, DofIndex) {
-    let mut best = (0.0, dof::carbody(dof::Axis::X));
-    for (k, v) in r.iter().enumerate() {
-        if held.0[k]
-            && libm::fabs(*v) >= best.0
-            && let Some(d) = DofIndex::new(k)
-        {
-            best = (libm::fabs(*v), d);
-        }
-    }
-    best
 }
 
 fn scratch_friction() -> [[StickSlipState; 2]; WHEELS] {

@@ -22,7 +22,10 @@ pub const WINDOW_BAYS: usize = 30;
 /// mode counts that keep at least one mode per bay (64, 128 and 256): with twice the
 /// modes, it has the default window's modes per bay, so the two differ only in how much
 /// track is modelled around the wagon (the convergence study's window refinement).
-pub const WINDOW_BAY_COUNTS: [usize; 2] = [WINDOW_BAYS, 2 * WINDOW_BAYS];
+pub const WINDOW_BAY_COUNTS: [usize; 2] = [WINDOW_BAYS, LONG_WINDOW_BAYS];
+
+/// The longer window, in sleeper bays (59 sleepers).
+pub const LONG_WINDOW_BAYS: usize = 2 * WINDOW_BAYS;
 
 /// Whether `modes` × `window_bays` is a built size.
 pub fn is_built(modes: usize, window_bays: usize) -> bool {
@@ -135,15 +138,15 @@ pub fn build(
         Ok(Box::new(Simulation::<M, S>::new(p, t)?))
     }
     const SHORT: usize = WINDOW_BAYS - 1;
-    const LONG: usize = 2 * WINDOW_BAYS - 1;
+    const LONG: usize = LONG_WINDOW_BAYS - 1;
     Some(match (modes, window_bays) {
         (32, WINDOW_BAYS) => boxed::<32, SHORT>(params, table),
         (64, WINDOW_BAYS) => boxed::<64, SHORT>(params, table),
         (128, WINDOW_BAYS) => boxed::<128, SHORT>(params, table),
         (256, WINDOW_BAYS) => boxed::<256, SHORT>(params, table),
-        (64, 60) => boxed::<64, LONG>(params, table),
-        (128, 60) => boxed::<128, LONG>(params, table),
-        (256, 60) => boxed::<256, LONG>(params, table),
+        (64, LONG_WINDOW_BAYS) => boxed::<64, LONG>(params, table),
+        (128, LONG_WINDOW_BAYS) => boxed::<128, LONG>(params, table),
+        (256, LONG_WINDOW_BAYS) => boxed::<256, LONG>(params, table),
         _ => return None,
     })
 }
