@@ -1,5 +1,5 @@
 //! Full-model step time on the paper's 240 m case, at two resolutions in one run: the
-//! converged default of the built-in scenarios (128 modes per rail field, h = 5e-5 s,
+//! converged default of the built-in scenarios (256 modes per rail field, h = 2.5e-5 s,
 //! `railslip::scenario::spec::SCENARIO_MODES`/`SCENARIO_STEP_S`) and the 32-mode plant of
 //! the Cortex-M firmware (`PaperSim`, h = 1e-4 s). Both: 78 wagon DOF over a 30-bay
 //! window, 8 contacts.
@@ -79,7 +79,7 @@ fn on_the_curve<const M: usize>(table: &ContactTable, step_s: f64) -> Box<Simula
 fn main() {
     // NOTE: const generics need a literal; this keeps the literal below the default's.
     assert_eq!(
-        SCENARIO_MODES, 128,
+        SCENARIO_MODES, 256,
         "the default plant below must follow SCENARIO_MODES"
     );
     let wheel = Profile::wheel("new").expect("wheel");
@@ -91,8 +91,8 @@ fn main() {
     let paper_step_s = SimParams::paper_240m().step_s;
     let mut plants: [(&str, Box<dyn Stepper>); 2] = [
         (
-            "default, 128 modes",
-            on_the_curve::<128>(&table, SCENARIO_STEP_S),
+            "default, 256 modes",
+            on_the_curve::<256>(&table, SCENARIO_STEP_S),
         ),
         ("firmware, 32 modes (PaperSim)", {
             let sim: Box<PaperSim> = on_the_curve::<32>(&table, paper_step_s);

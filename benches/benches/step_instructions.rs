@@ -1,7 +1,7 @@
 //! Instruction count of 1 000 steps of the paper model (240 m case) under callgrind,
 //! through gungraun, at the two resolutions `benches/step.rs` times: the 32-mode plant of
 //! the Cortex-M firmware (`PaperSim`, h = 1e-4 s) and the converged default of the built-in
-//! scenarios (`Simulation<128, 29>`, h = 5e-5 s, `railslip::scenario::spec::SCENARIO_MODES`
+//! scenarios (`Simulation<256, 29>`, h = 2.5e-5 s, `railslip::scenario::spec::SCENARIO_MODES`
 //! and `SCENARIO_STEP_S`). Unlike wall time, the count repeats exactly for the same binary
 //! and input on a loaded or virtual machine, so a regression of a fraction of a percent
 //! shows.
@@ -26,7 +26,7 @@ use railslip_core::sim::{PaperSim, SimParams, Simulation};
 const STEPS: usize = 1_000;
 
 /// The built-in scenarios' default plant: [`SCENARIO_MODES`] modes per rail field.
-type DefaultSim = Simulation<128, 29>;
+type DefaultSim = Simulation<256, 29>;
 
 fn table() -> railslip_core::contact::table::ContactTable {
     let w = Profile::wheel("new").expect("wheel");
@@ -43,7 +43,7 @@ fn paper_sim() -> Box<PaperSim> {
 
 fn default_sim() -> Box<DefaultSim> {
     // NOTE: const generics need a literal; this keeps it the default's.
-    assert_eq!(SCENARIO_MODES, 128, "DefaultSim must follow SCENARIO_MODES");
+    assert_eq!(SCENARIO_MODES, 256, "DefaultSim must follow SCENARIO_MODES");
     let params = SimParams {
         step_s: SCENARIO_STEP_S,
         ..SimParams::paper_240m()
@@ -61,7 +61,7 @@ fn thousand_steps(mut sim: Box<PaperSim>) -> u64 {
 }
 
 #[library_benchmark]
-#[bench::default_128(args = (), setup = default_sim)]
+#[bench::default_256(args = (), setup = default_sim)]
 fn thousand_steps_default(mut sim: Box<DefaultSim>) -> u64 {
     for _ in 0..STEPS {
         black_box(sim.step().expect("step"));

@@ -5,7 +5,7 @@ build the job made (`cargo build -p railslip -p railslip-fmu`; RAILSLIP_BIN over
 CLI, and the FMU binary is taken from beside it):
 
 - fmpy's validator reports no problem;
-- fmpy.simulate_fmu runs the paper-240m FMU (128 modes, h = 5e-5 s) for N steps and its end
+- fmpy.simulate_fmu runs the paper-240m FMU (256 modes, h = 2.5e-5 s) for N steps and its end
   outputs equal the last row of `railslip run paper-240m --steps N` value for value, and
   its state hash the CLI's;
 - mu_s/mu_k set mid-run (parameters, and the CMD_FRICTION inputs as an fmpy input signal)
@@ -32,10 +32,10 @@ from fmpy.validation import validate_fmu
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 RAILSLIP = os.environ.get("RAILSLIP_BIN", os.path.join(ROOT, "target", "debug", "railslip"))
 
-# Steps of the comparison runs: 0.2 s at 5e-5 s, past the first window jump.
-N = 4000
-H = 5e-5
-# Communication step of the comparison runs: 20 internal steps (1 ms).
+# Steps of the comparison runs: 0.2 s at 2.5e-5 s, past the first window jump.
+N = 8000
+H = 2.5e-5
+# Communication step of the comparison runs: 20 internal steps (0.5 ms).
 COMM = 20 * H
 
 # A curve no wagon takes at 180 km/h: R 20 m without cant. The wheels climb the rails and a

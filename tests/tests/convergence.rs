@@ -1,8 +1,10 @@
 //! The default resolution against its refinements — twice the modes, half the step, twice
 //! the window at twice the modes — on the paper's 240 m and 420 m cases: every per-wheel quantity `run` reports within the
 //! study's tolerances (`host/src/converge`), and no wheel's slip onsets per metre moved by
-//! more than 5 % by halving the step. paper-420m is converged at the default; paper-240m
-//! misses by one value, and its test is ignored with it.
+//! more than 5 % by halving the step. The default (256 modes, 2.5e-5 s, 30 bays) is the
+//! smallest resolution the study marks converged on both cases.
+
+use std::sync::OnceLock;
 
 use railslip::converge::{Point, Resolution, assess};
 use railslip::run::{RunOptions, simulate};
@@ -27,38 +29,55 @@ fn point(base: &Scenario, r: Resolution) -> Point {
     }
 }
 
-/// The built-in default of `name` and its refinements: twice the modes, half the step,
-/// twice the modes at half the step, which is the modes refinement where the stability
-/// check refuses twice the modes at the default step (`railslip::converge::assess`), and
-/// twice the window at twice the modes (the same modes per bay).
-fn default_and_refinements(name: &str) -> [Resolution; 5] {
+/// The built-in default of `name`.
+fn default_of(name: &str) -> Resolution {
     let base = Scenario::resolve(name).expect("built-in");
-    let default = Resolution {
+    Resolution {
         modes: base.spec.modes,
         step_s: base.spec.step_s,
         window_bays: base.spec.window_bays,
-    };
-    [
-        default,
-        Resolution {
+    }
+}
+
+/// The default of `name` and its refinements, run: twice the modes, half the step, and
+/// twice the window at twice the modes (the same modes per bay). A refinement in modes
+/// that the stability check refuses at the default step is run at half the step, as
+/// `railslip::converge::assess` takes it. Run once per case and shared by its tests.
+fn study_runs(name: &'static str) -> &'static [Point] {
+    static CASES: [(&str, OnceLock<Vec<Point>>); 2] = [
+        ("paper-240m", OnceLock::new()),
+        ("paper-420m", OnceLock::new()),
+    ];
+    let (_, cell) = CASES
+        .iter()
+        .find(|(n, _)| *n == name)
+        .expect("a case of this test");
+    cell.get_or_init(|| {
+        let default = default_of(name);
+        let more_modes = Resolution {
             modes: 2 * default.modes,
             ..default
-        },
-        Resolution {
+        };
+        let half_step = Resolution {
             step_s: 0.5 * default.step_s,
             ..default
-        },
-        Resolution {
-            modes: 2 * default.modes,
-            step_s: 0.5 * default.step_s,
-            ..default
-        },
-        Resolution {
-            modes: 2 * default.modes,
+        };
+        let longer = Resolution {
             window_bays: 2 * default.window_bays,
-            ..default
-        },
-    ]
+            ..more_modes
+        };
+        let mut points = runs(name, &[default, more_modes, half_step, longer]);
+        let refused: Vec<Resolution> = points
+            .iter()
+            .filter(|p| p.outcome.is_err() && p.resolution.modes > default.modes)
+            .map(|p| Resolution {
+                step_s: 0.5 * p.resolution.step_s,
+                ..p.resolution
+            })
+            .collect();
+        points.extend(runs(name, &refused));
+        points
+    })
 }
 
 /// `name` run at each of `resolutions`, in parallel.
@@ -84,13 +103,17 @@ fn runs(name: &str, resolutions: &[Resolution]) -> Vec<Point> {
 
 /// Halving the step changes no wheel's stick → slip onsets per metre by more than 5 % (or
 /// one onset per 200 m, for the wheels that barely slip).
-fn onsets_converge_under_step_halving(name: &str) {
-    let [default, _, half_step, _, _] = default_and_refinements(name);
-    let points = runs(name, &[default, half_step]);
-    let (coarse, fine) = (
-        points[0].outcome.as_ref().expect("default run"),
-        points[1].outcome.as_ref().expect("half-step run"),
-    );
+fn onsets_converge_under_step_halving(name: &'static str) {
+    let default = default_of(name);
+    let points = study_runs(name);
+    let at = |step_s: f64| {
+        points
+            .iter()
+            .find(|p| p.resolution == Resolution { step_s, ..default })
+            .and_then(|p| p.outcome.as_ref().ok())
+            .expect("the default and its half step ran")
+    };
+    let (coarse, fine) = (at(default.step_s), at(0.5 * default.step_s));
     for (a, b) in coarse.wheels.iter().zip(fine.wheels.iter()) {
         let d = (a.onsets_per_m - b.onsets_per_m).abs();
         assert!(
@@ -104,32 +127,31 @@ fn onsets_converge_under_step_halving(name: &str) {
     }
 }
 
-fn default_is_converged(name: &str) {
-    let resolutions = default_and_refinements(name);
-    let default = resolutions[0];
-    let study = assess(name.into(), runs(name, &resolutions));
+fn default_is_converged(name: &'static str) {
+    let default = default_of(name);
+    let points = study_runs(name).to_vec();
+    let i = points
+        .iter()
+        .position(|p| p.resolution == default)
+        .expect("the default ran");
+    let study = assess(name.into(), points);
     assert!(
-        study.converged[0],
+        study.converged[i],
         "{name}: the default {} is not converged:\n{}",
         default.label(),
         study.table()
     );
 }
 
-/// Not converged at the default by one value of 104: wheelset 2's high wheel's peak creep
-/// force factor, 0.1972 against 0.2021 at 256 modes and 2.5e-5 s (2.5 %, over the 2 %
-/// tolerance and its 0.0025 floor). Against 128 @ 2.5e-5 and against the 60-bay window at
-/// 256 modes every value agrees; 256 @ 5e-5 is refused by the stability check, so the
-/// modes refinement is 256 @ 2.5e-5. The value that moves is a peak of the unfiltered
-/// step output, which grows with the modes per bay (4.3 at the default, 8.5 at 256 over
-/// 30 bays). Run with `--ignored` to see the study's table.
+/// Every value of 104 agrees with 512 @ 2.5e-5, with 256 @ 1.25e-5 and with the 60-bay
+/// window at 512 modes.
 #[test]
-#[ignore = "paper-240m misses by one value of 104 at the default (see the doc comment)"]
 fn paper_240m_default_is_converged() {
     default_is_converged("paper-240m");
 }
 
-/// Every value of 104 agrees with 128 @ 2.5e-5 and with 256 @ 2.5e-5.
+/// Every value of 104 agrees with 512 @ 2.5e-5, with 256 @ 1.25e-5 and with the 60-bay
+/// window at 512 modes.
 #[test]
 fn paper_420m_default_is_converged() {
     default_is_converged("paper-420m");

@@ -22,7 +22,7 @@ use railslip_core::sim::{Command, SimParams, Simulation};
 use railslip_tests::railslip_json;
 
 /// Internal step of the built-in scenarios, s.
-const H: f64 = 5e-5;
+const H: f64 = railslip::scenario::spec::SCENARIO_STEP_S;
 
 /// fmi3OK and fmi3Error.
 const OK: i32 = 0;
@@ -328,14 +328,18 @@ fn wheel_columns() -> Vec<(String, String)> {
 }
 
 /// The FMU's state hash and end outputs after N steps equal `railslip run --steps N`'s,
-/// value for value, at the scenario's own 128 modes.
+/// value for value, at the scenario's own 256 modes.
 #[test]
 fn after_n_steps_the_outputs_and_state_hash_equal_railslip_run() {
     const N: u64 = 4000;
     let dir = tmp("cli");
     let fmu = Fmu::build(&dir, "paper-240m", &[]);
     assert!(!fmu.instance.is_null(), "{:?}", fmu.logs());
-    assert!(fmu.description.contains(r#"fixedInternalStepSize="5e-5""#));
+    assert!(
+        fmu.description
+            .contains(&format!(r#"fixedInternalStepSize="{H:e}""#)),
+        "the scenario's step is the FMU's internal step"
+    );
     fmu.init();
     for k in 0..N / 20 {
         assert_eq!(

@@ -1,5 +1,5 @@
 //! Bounded stack: `step()` runs on a thread whose whole stack is
-//! [`STEP_STACK_BYTES`] = 64 KiB, for every valid mode count from 32 to 256 over the
+//! [`STEP_STACK_BYTES`] = 64 KiB, for every valid mode count from 32 to 512 over the
 //! production 30-bay window, with the simulation itself boxed on the heap. The sizes of
 //! `Simulation<M, 29>` are printed (`cargo test -p railslip-tests --test stack --
 //! --nocapture`) and checked to grow by exactly what the track and its reset copy need per
@@ -52,7 +52,8 @@ fn steps_on_a_small_stack<const M: usize>(table: &ContactTable) -> usize {
         .name(format!("step-{M}"))
         .stack_size(STEP_STACK_BYTES)
         .spawn(move || {
-            // NOTE: bounded: the first jump comes after 2.7 m, 5 600 steps at 256 modes.
+            // NOTE: bounded: the first jump comes after 2.7 m, 5 600 steps at 256 modes and
+            // 7 900 at 512.
             for _ in 0..20_000 {
                 sim.step().expect("step");
                 if sim.track().state().jumps > 0 && sim.state().step >= 2_000 {
@@ -69,7 +70,7 @@ fn steps_on_a_small_stack<const M: usize>(table: &ContactTable) -> usize {
 }
 
 #[test]
-fn step_runs_in_64_kib_of_stack_from_32_to_256_modes() {
+fn step_runs_in_64_kib_of_stack_from_32_to_512_modes() {
     let t = table();
     println!(
         "size_of::<Simulation<16, 29>>() = {} bytes (not a valid configuration)",
@@ -80,6 +81,7 @@ fn step_runs_in_64_kib_of_stack_from_32_to_256_modes() {
         (64, steps_on_a_small_stack::<64>(&t)),
         (128, steps_on_a_small_stack::<128>(&t)),
         (256, steps_on_a_small_stack::<256>(&t)),
+        (512, steps_on_a_small_stack::<512>(&t)),
     ];
     // Per mode: the track's 8·(SUPPORTS + 65) bytes (core/src/track/modal_track/mod.rs)
     // and the reset copy of its state (q, q̇, q̈: 3 × 10 f64), 992 bytes; all else (wagon,

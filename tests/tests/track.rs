@@ -766,5 +766,5 @@ fn cli_rejects_bad_values_with_exit_code_2() {
     let err = railslip_rejects(&["track", "deflection", "--load", "-1"]);
     assert!(err.contains("track.deflection.load_n = -1"), "{err}");
     let err = railslip_rejects(&["track", "modes", "--modes", "100"]);
-    assert!(err.contains("[16, 32, 64, 128, 256]"), "{err}");
+    assert!(err.contains("[16, 32, 64, 128, 256, 512]"), "{err}");
 }

@@ -18,13 +18,13 @@ pub struct ConvergeArgs {
     /// A built-in scenario name or a TOML file.
     pub scenario: String,
     /// Modes per rail field, comma-separated (each one the plant is built with).
-    #[arg(long, value_delimiter = ',', default_value = "32,64,128,256")]
+    #[arg(long, value_delimiter = ',', default_value = "128,256,512")]
     pub modes: Vec<usize>,
     /// Time steps, s, comma-separated.
     #[arg(
         long = "step-s",
         value_delimiter = ',',
-        default_value = "1e-4,5e-5,2.5e-5"
+        default_value = "5e-5,2.5e-5,1.25e-5"
     )]
     pub steps_s: Vec<f64>,
     /// Track windows, sleeper bays, comma-separated (30 or 60; 60 runs only with at least

@@ -54,7 +54,7 @@ impl Report for Summary {
     fn human(&self) -> String {
         let mut out = format!(
             "{}: {:.2} s simulated in {:.2} s ({:.1}x real time), {} steps, state hash {}\n\
-             speed {:.2} m/s, sleeper passing {:.2} Hz\n{}\n\n\
+             speed {:.2} m/s, sleeper passing {:.2} Hz\n{}\n{}\n\n\
              wheelset side  verdict     cycles slip_frac dominant_Hz wavelength_m max_cff min_margin flange_kN\n",
             self.scenario,
             self.sim_s,
@@ -65,6 +65,7 @@ impl Report for Summary {
             self.speed_m_s,
             self.sleeper_passing_hz,
             self.start.line(),
+            self.resolution.line(),
         );
         let opt =
             |x: Option<f64>, p: usize| x.map_or_else(|| "-".to_string(), |v| format!("{v:.p$}"));

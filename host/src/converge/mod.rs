@@ -32,6 +32,7 @@
 //! (`stick`, `stick_slip`, `sliding`) that differs.
 
 pub mod figure;
+pub mod recorded;
 pub mod track_measures;
 
 use serde::Serialize;
@@ -587,6 +588,7 @@ mod tests {
                 state_hash: String::new(),
                 analysis_hz: 2000.0,
                 start: Default::default(),
+                resolution: Default::default(),
                 wheels: vec![wheel(1, f, slip)],
             }),
             track: None,

@@ -10,16 +10,18 @@ use railslip_core::sim::{
 /// Mode counts per rail field the host builds (each is one monomorphised [`Simulation`]).
 /// The window has 30 bays (29 sleepers) in every size, and needs at least as many modes
 /// as bays, so 32 is the smallest. More modes reach higher frequencies and need a smaller
-/// step: the Hertz contact on the rail's modal mass allows 1e-4 s up to 64 modes, 7.1e-5 s
-/// at 128 and 5.0e-5 s at 256; a larger step is refused with the largest stable `step_s`.
-pub const MODE_COUNTS: [usize; 4] = [32, 64, 128, 256];
+/// step: the Hertz contact on the rail's modal mass (at the worn-shape wheel's stiffest
+/// flange point) allows 1e-4 s up to 64 modes, 6.46e-5 s at 128, 4.57e-5 s at 256 and
+/// 3.23e-5 s at 512; a larger step is refused with the largest stable `step_s`. 512 modes
+/// are the convergence study's refinement of the default, 256.
+pub const MODE_COUNTS: [usize; 5] = [32, 64, 128, 256, 512];
 
 /// Sleeper bays in the track window by default (29 sleepers): the window of every mode
 /// count in [`MODE_COUNTS`].
 pub const WINDOW_BAYS: usize = 30;
 
 /// Window lengths the host builds, in sleeper bays. The longer window is built for the
-/// mode counts that keep at least one mode per bay (64, 128 and 256): with twice the
+/// mode counts that keep at least one mode per bay (64 to 512): with twice the
 /// modes, it has the default window's modes per bay, so the two differ only in how much
 /// track is modelled around the wagon (the convergence study's window refinement).
 pub const WINDOW_BAY_COUNTS: [usize; 2] = [WINDOW_BAYS, LONG_WINDOW_BAYS];
@@ -119,6 +121,9 @@ impl<const M: usize, const S: usize> Plant for Simulation<M, S> {
     }
 }
 
+/// The stack a plant is built on, bytes ([`build`]).
+const BUILD_STACK_BYTES: usize = 64 << 20;
+
 /// Builds a boxed plant with `modes` modes per field over a window of `window_bays`
 /// sleeper bays ([`is_built`]).
 ///
@@ -135,7 +140,27 @@ pub fn build(
         p: SimParams,
         t: &ContactTable,
     ) -> Result<Box<dyn Plant>, ConfigError> {
-        Ok(Box::new(Simulation::<M, S>::new(p, t)?))
+        // NOTE: `new()` returns the simulation by value (core has no allocator), so the
+        // struct (342 KiB at 256 modes, twice that at 512) and the static equilibrium's work sit on the stack
+        // before the box takes them: more than a test thread's or a library caller's
+        // stack. They get a thread of their own; construction runs once, before any loop.
+        std::thread::scope(|scope| {
+            std::thread::Builder::new()
+                .name("railslip-plant-build".into())
+                .stack_size(BUILD_STACK_BYTES)
+                .spawn_scoped(scope, || -> Result<Box<dyn Plant>, ConfigError> {
+                    Ok(Box::new(Simulation::<M, S>::new(p, t)?))
+                })
+                .map_or_else(
+                    // NOTE: no thread to be had: build on the caller's stack, which is
+                    // enough for the smaller sizes.
+                    |_| Ok(Box::new(Simulation::<M, S>::new(p, t)?) as Box<dyn Plant>),
+                    |h| {
+                        h.join()
+                            .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+                    },
+                )
+        })
     }
     const SHORT: usize = WINDOW_BAYS - 1;
     const LONG: usize = LONG_WINDOW_BAYS - 1;
@@ -144,9 +169,11 @@ pub fn build(
         (64, WINDOW_BAYS) => boxed::<64, SHORT>(params, table),
         (128, WINDOW_BAYS) => boxed::<128, SHORT>(params, table),
         (256, WINDOW_BAYS) => boxed::<256, SHORT>(params, table),
+        (512, WINDOW_BAYS) => boxed::<512, SHORT>(params, table),
         (64, LONG_WINDOW_BAYS) => boxed::<64, LONG>(params, table),
         (128, LONG_WINDOW_BAYS) => boxed::<128, LONG>(params, table),
         (256, LONG_WINDOW_BAYS) => boxed::<256, LONG>(params, table),
+        (512, LONG_WINDOW_BAYS) => boxed::<512, LONG>(params, table),
         _ => return None,
     })
 }

@@ -13,7 +13,7 @@ use std::time::Instant;
 use railslip_core::sim::WHEELS;
 
 use self::stations::{CurveStations, end_station_m, left_is_high, rail_of, wheelset_offsets_m};
-pub use self::summary::{StartSummary, Summary};
+pub use self::summary::{ResolutionSummary, StartSummary, Summary};
 pub use self::time_series::TimeSeries;
 use crate::analysis::wheel_stats::WheelStats;
 use crate::plant::Plant;
@@ -304,6 +304,11 @@ pub fn simulate(
         state_hash: format!("{:016x}", plant.state_hash()),
         analysis_hz,
         start: StartSummary::of(plant.static_start()),
+        resolution: ResolutionSummary::of(
+            scenario.spec.modes,
+            scenario.spec.step_s,
+            scenario.spec.window_bays,
+        ),
         wheels,
     };
     Ok(RunResult {

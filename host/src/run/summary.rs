@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::wheel_stats::WheelSummary;
+pub use crate::converge::recorded::ResolutionSummary;
 
 /// The summary of one run.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -28,6 +29,9 @@ pub struct Summary {
     /// How the run started.
     #[serde(default)]
     pub start: StartSummary,
+    /// The run's resolution and the convergence study's verdict on it.
+    #[serde(default)]
+    pub resolution: ResolutionSummary,
     /// Per wheel, wheelset 1 first, high rail before low.
     pub wheels: Vec<WheelSummary>,
 }

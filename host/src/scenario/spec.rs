@@ -67,15 +67,17 @@ pub struct Spec {
     pub load: Load,
 }
 
-/// Modes per rail field of every built-in scenario: the resolution `railslip converge`
-/// found closest to converged on paper-240m and paper-420m (README, "Resolution and
-/// convergence"). 32 modes over the 30-bay window keep only 6 % of the sleeper support's
-/// stiffness variation under a wheel; 128 keep 94 % (against 256).
-pub const SCENARIO_MODES: usize = 128;
+/// Modes per rail field of every built-in scenario: with [`SCENARIO_STEP_S`], the smallest
+/// resolution `railslip converge` marks converged on paper-240m and paper-420m (README,
+/// "Resolution and convergence"). The rail's lateral head displacement and torsion under a
+/// point load converge only as 1/modes (the shear and St Venant terms), which the
+/// flange-loaded leading bogie feels: at 128 modes its angle of attack and wheelset 2's
+/// peak creep force factor still move by 2.5 % when the modes double.
+pub const SCENARIO_MODES: usize = 256;
 
 /// Time step of every built-in scenario, s: within the Hertz contact's explicit limit at
-/// [`SCENARIO_MODES`] (7.1e-5 s), at a whole number of steps per 2 kHz analysis sample.
-pub const SCENARIO_STEP_S: f64 = 5e-5;
+/// [`SCENARIO_MODES`] (4.57e-5 s), at a whole number of steps per 2 kHz analysis sample.
+pub const SCENARIO_STEP_S: f64 = 2.5e-5;
 
 impl Spec {
     /// The paper's 240 m case (§3).
@@ -285,7 +287,7 @@ pub const KEYS: [Key; 19] = [
     Key {
         name: "modes",
         kind: Kind::Modes,
-        doc: "Fourier modes per rail field: 32, 64, 128 or 256 (more modes need a smaller step_s)",
+        doc: "Fourier modes per rail field: 32, 64, 128, 256 or 512 (more modes need a smaller step_s)",
     },
     Key {
         name: "window_bays",

@@ -8,7 +8,7 @@ use super::model::TrackModel;
 use crate::HostError;
 
 /// Modes per field the host supports.
-pub const SUPPORTED_MODES: [usize; 5] = [16, 32, 64, 128, 256];
+pub const SUPPORTED_MODES: [usize; 6] = [16, 32, 64, 128, 256, 512];
 
 /// Window lengths in sleeper bays the host supports (each at most the mode count); 30 and
 /// 60 are the simulation's windows.
@@ -80,6 +80,7 @@ pub fn build_model(
                 (128, 8), (128, 16), (128, 30), (128, 32), (128, 60), (128, 64), (128, 128),
                 (256, 8), (256, 16), (256, 30), (256, 32), (256, 60), (256, 64), (256, 128),
                 (256, 256),
+                (512, 30), (512, 60),
             )
         })
         .map_err(|e| HostError::Usage(format!("cannot start the track-model thread: {e}")))?
