@@ -54,17 +54,34 @@ impl Report for ScenarioList {
 /// Every settable key.
 #[derive(Debug, Serialize)]
 pub struct KeyList {
-    /// Scenario keys: name and meaning.
-    pub keys: Vec<(String, String)>,
+    /// Scenario keys, from the key table (`spec::KEYS`).
+    pub keys: Vec<KeyEntry>,
     /// `[model]` paths and their defaults (from paper-240m).
     pub model: Vec<(String, serde_json::Value)>,
+}
+
+/// One scenario key.
+#[derive(Debug, Serialize)]
+pub struct KeyEntry {
+    /// The key.
+    pub name: &'static str,
+    /// The unit of its value, empty for none.
+    pub unit: &'static str,
+    /// What it is, with its range.
+    pub doc: &'static str,
+    /// The `[model]` paths it sets (which `[model]` refuses).
+    pub sets: &'static [&'static str],
 }
 
 impl Report for KeyList {
     fn human(&self) -> String {
         let mut out = String::from("scenario keys:\n");
-        for (k, d) in &self.keys {
-            out.push_str(&format!("  {k:14} {d}\n"));
+        for k in &self.keys {
+            out.push_str(&format!("  {:17} {}", k.name, k.doc));
+            if !k.sets.is_empty() {
+                out.push_str(&format!(" [sets {}]", k.sets.join(", ")));
+            }
+            out.push('\n');
         }
         out.push_str("\n[model] paths (default of paper-240m):\n");
         for (k, v) in &self.model {
@@ -94,7 +111,12 @@ pub fn run(args: &ScenariosArgs, json: bool) -> Result<(), HostError> {
         let list = KeyList {
             keys: spec::KEYS
                 .iter()
-                .map(|k| (k.name.to_string(), k.doc.to_string()))
+                .map(|k| KeyEntry {
+                    name: k.name,
+                    unit: k.unit,
+                    doc: k.doc,
+                    sets: k.sets,
+                })
                 .collect(),
             model: model::leaves(&params),
         };

@@ -8,7 +8,7 @@
 
 use railslip_core::track::TrackError;
 
-use super::{Scenario, ScenarioError};
+use super::{Scenario, ScenarioError, spec};
 use crate::show::num;
 
 /// Keys whose bounds come from other keys: (key, the keys that set its bound).
@@ -56,36 +56,31 @@ pub fn blame(s: &Scenario, key: &str, message: String) -> ScenarioError {
     }
 }
 
-/// The scenario key for core parameter `name`: a top-level key, the written `[model]`
-/// path it is the end of (`wedge.mu` → `model.wagon.wedge.mu`), or `model.<name>`.
+/// How the core's names of parameters (`ParamError::name`) begin where the `[model]` path
+/// begins otherwise: the core names `SimParams`' own fields `sim.…` and the curve's
+/// `alignment.…`; the rest (`track.…`, `wedge.…`) are the path or its end.
+const CORE_PREFIXES: [(&str, &str); 2] = [("sim.", ""), ("alignment.", "curve.")];
+
+/// The scenario key for core parameter `name`: the scenario key that sets it
+/// ([`spec::KEYS`]), the written `[model]` path it is the end of (`wedge.mu` →
+/// `model.wagon.wedge.mu`), or `model.<path>`.
 pub fn key_for(s: &Scenario, name: &str) -> String {
-    let top = match name {
-        "sim.speed_mps" => Some("speed_kmh"),
-        "sim.step_s" => Some("step_s"),
-        "sim.start_m" => Some("model.start_m"),
-        "alignment.radius_m" => Some("radius_m"),
-        "alignment.cant_m" => Some("cant_mm"),
-        "alignment.transition_m" => Some("transition_m"),
-        "alignment.arc_m" => Some("arc_m"),
-        "alignment.lead_in_m" => Some("lead_in_m"),
-        "alignment.lead_out_m" => Some("lead_out_m"),
-        "alignment.cant_base_m" => Some("model.curve.cant_base_m"),
-        n if n.contains("mu_static") => Some("mu_s"),
-        n if n.contains("mu_kinetic") => Some("mu_k"),
-        _ => None,
-    };
-    if let Some(k) = top {
-        return k.to_string();
+    if let Some(k) = spec::by_core_name(name) {
+        return k.name.to_string();
     }
-    let suffix = format!(".{name}");
+    let path = CORE_PREFIXES
+        .iter()
+        .find_map(|(core, model)| Some(format!("{model}{}", name.strip_prefix(core)?)))
+        .unwrap_or_else(|| name.to_string());
+    let suffix = format!(".{path}");
     s.written
         .iter()
         .find(|w| {
             w.strip_prefix("model.")
-                .is_some_and(|p| p == name || p.ends_with(&suffix))
+                .is_some_and(|p| p == path || p.ends_with(&suffix))
         })
         .cloned()
-        .unwrap_or_else(|| format!("model.{name}"))
+        .unwrap_or_else(|| format!("model.{path}"))
 }
 
 /// Checks that need no plant: the track's own ranges (before the window is laid out with

@@ -67,13 +67,23 @@ pub fn line_of(text: &str, offset: usize) -> usize {
         + 1
 }
 
-/// The candidate closest to `key` by edit distance, if any is reasonably close.
+/// The candidate closest to `key` by edit distance, if any is reasonably close: within half
+/// the longer of the two lengths (at least 2).
 pub fn nearest<'a>(key: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    let within = |c: &str| (c.len().max(key.len()) / 2).max(2);
+    let candidates: Vec<&str> = candidates.into_iter().collect();
+    // NOTE: the distance is at least the difference in length, and no candidate is taken
+    // beyond the largest `within`: a candidate whose length alone puts it beyond is never
+    // the answer, and its distance (length times length) is not worked out. A key of
+    // hundreds of characters (any text a user or a fuzzer writes) costs nothing then.
+    let largest = candidates.iter().map(|c| within(c)).max().unwrap_or(0);
+    let chars = key.chars().count();
     candidates
         .into_iter()
+        .filter(|c| c.chars().count().abs_diff(chars) <= largest)
         .map(|c| (strsim::levenshtein(key, c), c))
         .min()
-        .filter(|(d, c)| *d <= (c.len().max(key.len()) / 2).max(2))
+        .filter(|(d, c)| *d <= within(c))
         .map(|(_, c)| c)
 }
 
@@ -100,5 +110,7 @@ mod tests {
         assert_eq!(nearest("raduis_m", keys), Some("radius_m"));
         assert_eq!(nearest("speed_kph", keys), Some("speed_kmh"));
         assert_eq!(nearest("zzzzzzzzzzzz", keys), None);
+        assert_eq!(nearest(&"radius_m".repeat(40), keys), None);
+        assert_eq!(nearest("radius_mmmmm", keys), Some("radius_m"));
     }
 }

@@ -26,6 +26,7 @@ pub mod checks;
 pub mod error;
 pub mod friction_table;
 pub mod model;
+pub mod setting;
 pub mod spec;
 
 use std::path::Path;
@@ -37,6 +38,7 @@ use toml_edit::{Item, TableLike};
 
 pub use self::error::ScenarioError;
 use self::model::Override;
+pub use self::setting::{Memo, Setting};
 use self::spec::{KEYS, Spec, Value};
 use crate::HostError;
 use crate::contact_table::{self, Profile, TableOptions};
@@ -214,8 +216,21 @@ impl Scenario {
         spec: Spec,
         overrides: Vec<Override>,
     ) -> Result<Self, ScenarioError> {
+        let params = Memo::none().params(&spec, &overrides);
+        Self::assemble(name, description, spec, overrides, params)
+    }
+
+    /// A scenario of `spec`, `overrides` and the parameters they gave (or the override
+    /// that did not apply), before the checks.
+    fn assemble(
+        name: &str,
+        description: &str,
+        spec: Spec,
+        overrides: Vec<Override>,
+        params: Result<SimParams, model::OverrideError>,
+    ) -> Result<Self, ScenarioError> {
         let origin = format!("builtin:{name}");
-        let params = model::apply(&spec.sim_params(), &overrides).map_err(|e| {
+        let params = params.map_err(|e| {
             let line = overrides
                 .iter()
                 .find(|o| o.path == e.path)
@@ -237,59 +252,16 @@ impl Scenario {
 
     /// This scenario with `key` set to `value` (text, as on a command line): a scenario key
     /// (`speed_kmh`) or a `[model]` path (`model.wagon.wedge.mu`). Numbers are read as
-    /// numbers, anything else as a string.
+    /// numbers, anything else as a string. [`Scenario::setting`] and
+    /// [`Scenario::with_settings`] do the same for many keys and many scenarios.
     ///
     /// # Errors
     ///
     /// An unknown key (with the nearest), a wrong type or an out-of-range value; the
     /// error's origin is `--param KEY=VALUE`.
     pub fn with(&self, key: &str, value: &str) -> Result<Self, ScenarioError> {
-        let origin = format!("--param {}={}", excerpt(key), excerpt(value));
-        let number = value.trim().parse::<f64>().ok();
-        let mut spec = self.spec.clone();
-        let mut overrides = self.overrides.clone();
-        if let Some(path) = key.strip_prefix("model.") {
-            let t = value.trim();
-            let v = if let Ok(i) = t.parse::<i64>() {
-                serde_json::Value::from(i)
-            } else if let Some(n) = number.and_then(serde_json::Number::from_f64) {
-                serde_json::Value::Number(n)
-            } else {
-                serde_json::Value::String(value.to_string())
-            };
-            overrides.retain(|o| o.path != path);
-            overrides.push(Override {
-                path: path.to_string(),
-                value: v,
-                line: None,
-            });
-        } else {
-            let Some(k) = spec::key(key) else {
-                let all = KEYS.iter().map(|k| k.name);
-                let hint = error::did_you_mean(key, all);
-                return Err(ScenarioError::at(
-                    &origin,
-                    None,
-                    key,
-                    format!("unknown key{hint}; model parameters are `model.<path>`"),
-                ));
-            };
-            let v = number.map_or_else(|| Value::Text(value.to_string()), Value::Number);
-            spec::check(k, &v).map_err(|m| ScenarioError::at(&origin, None, key, m))?;
-            spec.set(key, &v);
-        }
-        let mut s =
-            Self::from_spec(&self.name, &self.description, spec, overrides).map_err(|mut e| {
-                e.origin.clone_from(&origin);
-                e
-            })?;
-        s.origin = origin;
-        s.written.clone_from(&self.written);
-        s.written.push(key.to_string());
-        match s.cross_check() {
-            Some(e) => Err(e),
-            None => Ok(s),
-        }
+        let setting = Self::setting(key, value)?;
+        self.with_settings(&[&setting], &mut Memo::none())
     }
 
     /// Checks between keys and the core's own parameter checks.

@@ -3,33 +3,24 @@
 //!
 //! The paths are the serde field names of the core parameter structs, which carry their
 //! units (`_kg`, `_n_per_m`, `_rad`). Paths the scenario's own keys set (the curve, friction,
-//! speed and step) are refused here, with the key to use instead, so that each quantity has
-//! one name.
+//! speed and step: [`spec::KEYS`]) are refused here, with the key to use instead, so that
+//! each quantity has one name.
 
 use railslip_core::sim::SimParams;
+
+use super::spec;
+use serde::Deserialize;
 use serde_json::{Map, Value};
 
-/// Paths owned by a scenario key (or by the simulation), and what to use instead.
-const OWNED: [(&str, &str); 12] = [
-    ("curve.lead_in_m", "the top-level key `lead_in_m`"),
-    ("curve.transition_m", "the top-level key `transition_m`"),
-    ("curve.arc_m", "the top-level key `arc_m`"),
-    ("curve.radius_m", "the top-level key `radius_m`"),
-    ("curve.cant_m", "the top-level key `cant_mm`"),
-    ("curve.lead_out_m", "the top-level key `lead_out_m`"),
-    ("curve.direction", "the top-level key `direction`"),
-    ("friction", "the top-level keys `mu_s` and `mu_k`"),
-    ("speed_mps", "the top-level key `speed_kmh`"),
-    ("step_s", "the top-level key `step_s`"),
-    ("track.time_step_s", "the top-level key `step_s`"),
-    (
-        "track.window.start_m",
-        "nothing: the simulation places the window",
-    ),
-];
+/// Paths the simulation sets itself, which neither `[model]` nor a scenario key sets, and
+/// what to use instead.
+const SIMULATION_SETS: [(&str, &str); 1] = [(
+    "track.window.start_m",
+    "nothing: the simulation places the window",
+)];
 
 /// One override: a dotted path and its new value.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub struct Override {
     /// Dotted path below `model`, e.g. `wagon.wedge.mu`.
     pub path: String,
@@ -49,8 +40,16 @@ pub struct OverrideError {
 }
 
 /// `params` as a tree of serde values.
-pub fn tree(params: &SimParams) -> Value {
-    serde_json::to_value(params).unwrap_or(Value::Null)
+///
+/// # Errors
+///
+/// Parameters that have no tree (a non-finite number, which JSON cannot hold): they are
+/// refused rather than read back as something else.
+pub fn tree(params: &SimParams) -> Result<Value, OverrideError> {
+    serde_json::to_value(params).map_err(|e| OverrideError {
+        path: String::new(),
+        message: format!("the parameters have no tree of values: {e}"),
+    })
 }
 
 /// Applies `overrides` in order to `params`.
@@ -60,65 +59,136 @@ pub fn tree(params: &SimParams) -> Value {
 /// The first override whose path is unknown (with the nearest valid one), owned by a
 /// scenario key, not a leaf, or of the wrong type.
 pub fn apply(params: &SimParams, overrides: &[Override]) -> Result<SimParams, OverrideError> {
-    let mut t = tree(params);
-    for o in overrides {
-        set(&mut t, o)?;
+    // NOTE: the tree is built and read back only for what it is for, changing leaves.
+    if overrides.is_empty() {
+        return Ok(*params);
     }
-    serde_json::from_value(t).map_err(|e| OverrideError {
-        path: String::new(),
-        message: format!("the overrides do not form valid parameters: {e}"),
-    })
+    Tree::of(params)?.apply(overrides)
 }
 
-fn set(tree: &mut Value, o: &Override) -> Result<(), OverrideError> {
+/// The tree of one set of parameters, which overrides are applied to and read back from
+/// over and over (a sweep's cases): built once, and left as it was after each use.
+#[derive(Debug, Clone)]
+pub struct Tree(Value);
+
+impl Tree {
+    /// The tree of `params`.
+    ///
+    /// # Errors
+    ///
+    /// As [`tree`].
+    pub fn of(params: &SimParams) -> Result<Self, OverrideError> {
+        tree(params).map(Self)
+    }
+
+    /// The tree's parameters with `overrides` applied in order.
+    ///
+    /// # Errors
+    ///
+    /// As [`apply`].
+    pub fn apply(&mut self, overrides: &[Override]) -> Result<SimParams, OverrideError> {
+        let mut replaced = Vec::with_capacity(overrides.len());
+        let mut result = Ok(());
+        for o in overrides {
+            match set(&mut self.0, o) {
+                Ok(old) => replaced.push((o, old)),
+                Err(e) => {
+                    result = Err(e);
+                    break;
+                }
+            }
+        }
+        // NOTE: read from the borrowed tree, which neither copies nor consumes it.
+        let params = result.and_then(|()| {
+            SimParams::deserialize(&self.0).map_err(|e| OverrideError {
+                path: String::new(),
+                message: format!("the overrides do not form valid parameters: {e}"),
+            })
+        });
+        for (o, old) in replaced.into_iter().rev() {
+            if let Ok(leaf) = walk(&mut self.0, &o.path) {
+                *leaf = old;
+            }
+        }
+        params
+    }
+}
+
+/// What sets `path` (or a table above it) instead of `[model]`, if a scenario key or the
+/// simulation does: "the top-level key `cant_mm`".
+fn owner(path: &str) -> Option<String> {
+    let keys: Vec<String> = spec::setting(path)
+        .map(|k| format!("`{}`", k.name))
+        .collect();
+    match keys.as_slice() {
+        [] => SIMULATION_SETS
+            .iter()
+            .find(|(t, _)| spec::covers(t, path))
+            .map(|(_, instead)| (*instead).to_string()),
+        [one] => Some(format!("the top-level key {one}")),
+        [first @ .., last] => Some(format!(
+            "the top-level keys {} and {last}",
+            first.join(", ")
+        )),
+    }
+}
+
+/// Sets the leaf `o` names to its value; the leaf's value before.
+fn set(tree: &mut Value, o: &Override) -> Result<Value, OverrideError> {
     let err = |message: String| OverrideError {
         path: o.path.clone(),
         message,
     };
-    if let Some((_, instead)) = OWNED.iter().find(|(p, _)| *p == o.path) {
+    if let Some(instead) = owner(&o.path) {
         return Err(err(format!("not set in [model]; use {instead}")));
     }
-    let mut node = tree;
-    let mut walked = String::new();
-    for part in o.path.split('.') {
-        let Value::Object(map) = node else {
-            return Err(err(format!("`{walked}` is a value, not a table")));
-        };
-        let hint = super::error::did_you_mean(part, map.keys().map(String::as_str));
-        let at = if walked.is_empty() { "model" } else { &walked };
-        let unknown = format!(
-            "unknown key `{}` in `{at}`{hint}",
-            crate::show::excerpt(part)
-        );
-        if !walked.is_empty() {
-            walked.push('.');
-        }
-        walked.push_str(part);
-        if let Some((_, instead)) = OWNED.iter().find(|(p, _)| *p == walked) {
-            return Err(err(format!("not set in [model]; use {instead}")));
-        }
-        node = map.get_mut(part).ok_or_else(|| err(unknown))?;
-    }
+    let node = walk(tree, &o.path).map_err(err)?;
     match (&*node, &o.value) {
         (Value::Object(_), _) => Err(err("is a table; set one of its keys".into())),
-        (Value::Number(old), Value::Number(new)) => {
-            if old.is_u64() && !new.is_u64() {
-                Err(err(format!("expected a non-negative integer, got {new}")))
-            } else {
-                *node = o.value.clone();
-                Ok(())
-            }
+        (Value::Number(old), Value::Number(new)) if old.is_u64() && !new.is_u64() => {
+            Err(err(format!("expected a non-negative integer, got {new}")))
         }
-        (Value::String(_), Value::String(_)) | (Value::Bool(_), Value::Bool(_)) => {
-            *node = o.value.clone();
-            Ok(())
-        }
+        (Value::Number(_), Value::Number(_))
+        | (Value::String(_), Value::String(_))
+        | (Value::Bool(_), Value::Bool(_)) => Ok(std::mem::replace(node, o.value.clone())),
         (old, new) => Err(err(format!(
             "expected {}, got {}",
             type_name(old),
             type_name(new)
         ))),
     }
+}
+
+/// The node at dotted `path`, or why there is none.
+fn walk<'a>(tree: &'a mut Value, path: &str) -> Result<&'a mut Value, String> {
+    // NOTE: the walk does no more than look keys up; what an unknown key is near is
+    // worked out only for the error (`unknown`), not at every part of every path.
+    let mut node = tree;
+    let mut walked = 0;
+    for part in path.split('.') {
+        let at = &path[..walked.max(1) - 1];
+        let Value::Object(map) = node else {
+            return Err(format!("`{at}` is a value, not a table"));
+        };
+        if !map.contains_key(part) {
+            return Err(unknown(map, part, at));
+        }
+        node = map
+            .get_mut(part)
+            .ok_or_else(|| format!("no key `{}`", crate::show::excerpt(part)))?;
+        walked += part.len() + 1;
+    }
+    Ok(node)
+}
+
+/// The refusal of key `part`, not in table `map` at path `at` (empty at the top).
+fn unknown(map: &Map<String, Value>, part: &str, at: &str) -> String {
+    let hint = super::error::did_you_mean(part, map.keys().map(String::as_str));
+    let at = if at.is_empty() { "model" } else { at };
+    format!(
+        "unknown key `{}` in `{at}`{hint}",
+        crate::show::excerpt(part)
+    )
 }
 
 fn type_name(v: &Value) -> &'static str {
@@ -135,14 +205,10 @@ fn type_name(v: &Value) -> &'static str {
 /// Every overridable leaf path with its default value, in tree order.
 pub fn leaves(params: &SimParams) -> Vec<(String, Value)> {
     let mut out = Vec::new();
-    if let Value::Object(map) = tree(params) {
+    if let Ok(Value::Object(map)) = tree(params) {
         collect(&map, "", &mut out);
     }
-    out.retain(|(p, _)| {
-        !OWNED
-            .iter()
-            .any(|(o, _)| p == o || (p.starts_with(o) && p[o.len()..].starts_with('.')))
-    });
+    out.retain(|(p, _)| owner(p).is_none());
     out
 }
 

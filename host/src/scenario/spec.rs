@@ -12,7 +12,7 @@ use crate::plant::{MODE_COUNTS, WINDOW_BAY_COUNTS, WINDOW_BAYS};
 use crate::show::Short;
 
 /// Which wagon parameter set.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Load {
     /// The loaded coal wagon (26.5 t axle load).
     Loaded,
@@ -124,6 +124,21 @@ impl Spec {
 
     /// The simulation parameters these keys give, before `[model]` overrides.
     pub fn sim_params(&self) -> SimParams {
+        let mut p = self.model_base();
+        self.set_owned(&mut p);
+        p
+    }
+
+    /// The parameters that `[model]` overrides apply to: the wagon set of `load`, its start
+    /// and the saturation rule, with everything the keys own ([`Spec::set_owned`]) still
+    /// at paper-240m.
+    ///
+    /// NOTE: `[model]` cannot reach what the keys own (the refusal list of `model.rs`), so
+    /// overriding this and then setting the owned leaves gives the same parameters as
+    /// overriding [`Spec::sim_params`]. A sweep relies on it: the overridden part depends
+    /// only on `load`, `saturation` and the overrides, and is built once per combination of
+    /// them rather than once per case.
+    pub fn model_base(&self) -> SimParams {
         let mut p = SimParams::paper_240m();
         p.wagon = match self.load {
             Load::Loaded => WagonParams::loaded(),
@@ -131,6 +146,13 @@ impl Spec {
         };
         let g = &p.wagon.geometry;
         p.start_m = g.bogie_half_distance_m + g.half_wheelbase_m + 5.0;
+        p.saturation = self.saturation;
+        p
+    }
+
+    /// Sets the parameters the keys own (the curve, friction, speed and step), which
+    /// `[model]` overrides cannot reach.
+    pub fn set_owned(&self, p: &mut SimParams) {
         p.curve = CurveParams {
             lead_in_m: self.lead_in_m,
             transition_m: self.transition_m,
@@ -145,10 +167,8 @@ impl Spec {
             mu_static: self.mu_s,
             mu_kinetic: self.mu_k,
         };
-        p.saturation = self.saturation;
         p.speed_mps = self.speed_kmh / 3.6;
         p.step_s = self.step_s;
-        p
     }
 }
 
@@ -172,22 +192,60 @@ pub enum Kind {
     Text(&'static [&'static str]),
 }
 
-/// One scenario key: name, type, unit and meaning.
+/// One scenario key: name, type, unit, meaning, and the model parameters it sets.
+///
+/// This table is the one list of the scenario keys: parsing looks keys up in it,
+/// `railslip scenarios --keys` lists it, `[model]` refuses the paths it sets (`model.rs`),
+/// and an error the core reports about one of those parameters names the key
+/// (`checks::key_for`).
 #[derive(Debug, Clone, Copy)]
 pub struct Key {
     /// The key as written in TOML.
     pub name: &'static str,
     /// Its type and range.
     pub kind: Kind,
+    /// The unit of its value as written (`km/h`, `mm`), empty for none.
+    pub unit: &'static str,
     /// One line of documentation, with the unit.
     pub doc: &'static str,
+    /// The `[model]` paths (serde paths of [`SimParams`]) whose value the key sets, a
+    /// table for all its leaves: `[model]` refuses them, so each quantity has one name.
+    pub sets: &'static [&'static str],
+    /// The names the core gives those parameters in its errors (`ParamError::name`).
+    pub core: &'static [&'static str],
 }
 
-const fn num(name: &'static str, min: f64, min_open: bool, max: f64, doc: &'static str) -> Key {
+const fn num(
+    name: &'static str,
+    (min, min_open, max): (f64, bool, f64),
+    unit: &'static str,
+    doc: &'static str,
+) -> Key {
     Key {
         name,
         kind: Kind::Number { min, min_open, max },
+        unit,
         doc,
+        sets: &[],
+        core: &[],
+    }
+}
+
+const fn text(name: &'static str, allowed: &'static [&'static str], doc: &'static str) -> Key {
+    Key {
+        name,
+        kind: Kind::Text(allowed),
+        unit: "",
+        doc,
+        sets: &[],
+        core: &[],
+    }
+}
+
+impl Key {
+    /// This key, setting the `[model]` paths `sets`, which the core calls `core`.
+    const fn setting(self, sets: &'static [&'static str], core: &'static [&'static str]) -> Self {
+        Self { sets, core, ..self }
     }
 }
 
@@ -195,109 +253,142 @@ const fn num(name: &'static str, min: f64, min_open: bool, max: f64, doc: &'stat
 pub const KEYS: [Key; 19] = [
     num(
         "speed_kmh",
-        3.6e-5,
-        false,
-        180.0,
+        (3.6e-5, false, 180.0),
+        "km/h",
         "running speed, km/h, in [3.6e-5, 180] (and above the lowest speed the step holds)",
-    ),
-    num("radius_m", 0.0, true, 1e5, "arc radius, m, > 0"),
+    )
+    .setting(&["speed_mps"], &["sim.speed_mps"]),
+    num("radius_m", (0.0, true, 1e5), "m", "arc radius, m, > 0")
+        .setting(&["curve.radius_m"], &["alignment.radius_m"]),
     num(
         "cant_mm",
-        0.0,
-        false,
-        200.0,
+        (0.0, false, 200.0),
+        "mm",
         "cant on the arc, mm, in [0, 200]",
-    ),
+    )
+    .setting(&["curve.cant_m"], &["alignment.cant_m"]),
     num(
         "lead_in_m",
-        0.0,
-        false,
-        1e4,
+        (0.0, false, 1e4),
+        "m",
         "tangent before the curve, m, >= 0",
-    ),
+    )
+    .setting(&["curve.lead_in_m"], &["alignment.lead_in_m"]),
     num(
         "transition_m",
-        0.0,
-        false,
-        1e4,
+        (0.0, false, 1e4),
+        "m",
         "each clothoid transition, m, >= 0",
-    ),
-    num("arc_m", 0.0, false, 1e4, "circular arc length, m, >= 0"),
+    )
+    .setting(&["curve.transition_m"], &["alignment.transition_m"]),
+    num(
+        "arc_m",
+        (0.0, false, 1e4),
+        "m",
+        "circular arc length, m, >= 0",
+    )
+    .setting(&["curve.arc_m"], &["alignment.arc_m"]),
     num(
         "lead_out_m",
-        0.0,
-        false,
-        1e4,
+        (0.0, false, 1e4),
+        "m",
         "tangent after the curve, m, >= 0",
-    ),
-    Key {
-        name: "direction",
-        kind: Kind::Text(&["left", "right"]),
-        doc: "which way the curve turns (left: the right rail is high)",
-    },
+    )
+    .setting(&["curve.lead_out_m"], &["alignment.lead_out_m"]),
+    text(
+        "direction",
+        &["left", "right"],
+        "which way the curve turns (left: the right rail is high)",
+    )
+    .setting(&["curve.direction"], &[]),
+    // NOTE: mu_s and mu_k together make the friction law, so `[model]` refuses all of it.
     num(
         "mu_s",
-        0.0,
-        true,
-        2.0,
+        (0.0, true, 2.0),
+        "",
         "static friction coefficient, in (0, 2]",
-    ),
+    )
+    .setting(&["friction"], &["friction.mu_static"]),
     num(
         "mu_k",
-        0.0,
-        true,
-        2.0,
+        (0.0, true, 2.0),
+        "",
         "kinetic friction coefficient, in (0, mu_s]",
+    )
+    .setting(&["friction"], &["friction.mu_kinetic"]),
+    text(
+        "saturation",
+        &["wheel", "point"],
+        "what a two-point wheel saturates: wheel (its resultant against mu_s times its \
+         total normal force, the paper's) or point (each contact point on its own)",
     ),
-    Key {
-        name: "saturation",
-        kind: Kind::Text(&["wheel", "point"]),
-        doc: "what a two-point wheel saturates: wheel (its resultant against mu_s times its \
-              total normal force, the paper's) or point (each contact point on its own)",
-    },
-    Key {
-        name: "wheel_profile",
-        kind: Kind::Text(&[]),
-        doc: "wheel profile: new (worn shape), cone (1:20), worn, measured-worn or a profile file",
-    },
-    Key {
-        name: "rail_profile",
-        kind: Kind::Text(&[]),
-        doc: "profile of both rails: default, measured-high, measured-low or a profile file",
-    },
-    Key {
-        name: "rail_profile_high",
-        kind: Kind::Text(&[]),
-        doc: "profile of the high (outer) rail instead of rail_profile (default: rail_profile)",
-    },
-    Key {
-        name: "rail_profile_low",
-        kind: Kind::Text(&[]),
-        doc: "profile of the low (inner) rail instead of rail_profile (default: rail_profile)",
-    },
+    text(
+        "wheel_profile",
+        &[],
+        "wheel profile: new (worn shape), cone (1:20), worn, measured-worn or a profile file",
+    ),
+    text(
+        "rail_profile",
+        &[],
+        "profile of both rails: default, measured-high, measured-low or a profile file",
+    ),
+    text(
+        "rail_profile_high",
+        &[],
+        "profile of the high (outer) rail instead of rail_profile (default: rail_profile)",
+    ),
+    text(
+        "rail_profile_low",
+        &[],
+        "profile of the low (inner) rail instead of rail_profile (default: rail_profile)",
+    ),
+    // NOTE: the track's step is the simulation's; `Simulation::new` sets it from step_s.
     num(
         "step_s",
-        STEP_RANGE_S.min,
-        false,
-        STEP_RANGE_S.max,
+        (STEP_RANGE_S.min, false, STEP_RANGE_S.max),
+        "s",
         "time step h, s, in [1e-6, 5e-4] (and within the explicit stability limit)",
-    ),
+    )
+    .setting(&["step_s", "track.time_step_s"], &["sim.step_s"]),
     Key {
-        name: "modes",
         kind: Kind::Modes,
-        doc: "Fourier modes per rail field: 32, 64, 128 or 256 (more modes need a smaller step_s)",
+        ..text(
+            "modes",
+            &[],
+            "Fourier modes per rail field: 32, 64, 128 or 256 (more modes need a smaller step_s)",
+        )
     },
     Key {
-        name: "window_bays",
         kind: Kind::WindowBays,
-        doc: "sleeper bays in the track window: 30 or 60 (60 needs modes >= 64)",
+        ..text(
+            "window_bays",
+            &[],
+            "sleeper bays in the track window: 30 or 60 (60 needs modes >= 64)",
+        )
     },
-    Key {
-        name: "load",
-        kind: Kind::Text(&["loaded", "tare"]),
-        doc: "wagon parameter set: loaded or tare",
-    },
+    text(
+        "load",
+        &["loaded", "tare"],
+        "wagon parameter set: loaded or tare",
+    ),
 ];
+
+/// Whether `table` is `path` or a table above it, in dotted paths.
+pub fn covers(table: &str, path: &str) -> bool {
+    path.strip_prefix(table)
+        .is_some_and(|rest| rest.is_empty() || rest.starts_with('.'))
+}
+
+/// The keys that set `path` or a table above it, in table order.
+pub fn setting(path: &str) -> impl Iterator<Item = &'static Key> + '_ {
+    KEYS.iter()
+        .filter(move |k| k.sets.iter().any(|t| covers(t, path)))
+}
+
+/// The key whose value the core calls `name` in its errors.
+pub fn by_core_name(name: &str) -> Option<&'static Key> {
+    KEYS.iter().find(|k| k.core.contains(&name))
+}
 
 /// The key named `name`.
 pub fn key(name: &str) -> Option<&'static Key> {

@@ -2,7 +2,7 @@
 //! a fixed order (the last parameter varies fastest), each with a stable case number.
 
 use crate::run::RunPlan;
-use crate::scenario::Scenario;
+use crate::scenario::{Memo, Scenario};
 use crate::show::excerpt;
 use crate::{HostError, limits};
 
@@ -56,9 +56,16 @@ pub struct Case {
 /// Every case of the product, each scenario checked up front (so a bad value fails the
 /// sweep before any case runs).
 ///
+/// Each value is checked once, not once per case that has it: the key, its type and range
+/// ([`Scenario::setting`]), and a `scenario=` value resolved. What a case adds is checked
+/// per case: the checks between keys and the core's, and the run against the limits. The
+/// `[model]` parameters are built once per combination of what they depend on
+/// ([`Memo`]).
+///
 /// # Errors
 ///
-/// The first bad key or value, or a duplicate key.
+/// The first bad key or value (in the order given), a duplicate key, a product beyond
+/// the case limit, or the first case (in case order) that fails its checks.
 pub fn cases(base: &Scenario, params: &[Param]) -> Result<Vec<Case>, HostError> {
     for (i, p) in params.iter().enumerate() {
         if params[..i].iter().any(|q| q.key == p.key) {
@@ -80,24 +87,51 @@ pub fn cases(base: &Scenario, params: &[Param]) -> Result<Vec<Case>, HostError> 
         )
         .map_err(HostError::Usage)?;
     let total = total.unwrap_or(0);
+    // NOTE: `scenario=NAME|FILE` swaps the base itself, so one sweep can cover several
+    // built-ins (the paper-scenario benchmark does); it applies before the other keys.
+    let mut bases = Vec::new();
+    let mut settings = Vec::with_capacity(params.len());
+    for p in params {
+        if p.key == SCENARIO_KEY {
+            bases = p
+                .values
+                .iter()
+                .map(|v| Scenario::resolve(v))
+                .collect::<Result<_, _>>()?;
+            settings.push(Vec::new());
+        } else {
+            settings.push(
+                p.values
+                    .iter()
+                    .map(|v| Scenario::setting(&p.key, v))
+                    .collect::<Result<Vec<_>, _>>()?,
+            );
+        }
+    }
+    let mut memo = Memo::new();
     let mut out = Vec::with_capacity(total);
+    let mut pick = vec![0; params.len()];
     for id in 0..total {
         let mut rest = id;
-        let mut values = vec![(String::new(), String::new()); params.len()];
-        for (slot, p) in values.iter_mut().zip(params.iter()).rev() {
-            let n = p.values.len();
-            *slot = (p.key.clone(), p.values[rest % n].clone());
-            rest /= n;
+        for (slot, p) in pick.iter_mut().zip(params).rev() {
+            *slot = rest % p.values.len();
+            rest /= p.values.len();
         }
-        let mut scenario = base.clone();
-        // NOTE: `scenario=NAME|FILE` swaps the base itself, so one sweep can cover several
-        // built-ins (the paper-scenario benchmark does); it applies before the other keys.
-        if let Some((_, v)) = values.iter().find(|(k, _)| k == SCENARIO_KEY) {
-            scenario = Scenario::resolve(v)?;
+        let values: Vec<(String, String)> = params
+            .iter()
+            .zip(&pick)
+            .map(|(p, &i)| (p.key.clone(), p.values[i].clone()))
+            .collect();
+        let mut case_base = base;
+        let mut applied = Vec::with_capacity(params.len());
+        for ((p, s), &i) in params.iter().zip(&settings).zip(&pick) {
+            if p.key == SCENARIO_KEY {
+                case_base = &bases[i];
+            } else {
+                applied.push(&s[i]);
+            }
         }
-        for (k, v) in values.iter().filter(|(k, _)| k != SCENARIO_KEY) {
-            scenario = scenario.with(k, v)?;
-        }
+        let mut scenario = case_base.with_settings(&applied, &mut memo)?;
         // NOTE: every case's run is checked against the limits here, before any case runs.
         let p = &scenario.params;
         RunPlan::new(&scenario, (p.start_m, p.speed_mps), None, None, false)?;
@@ -158,6 +192,45 @@ mod tests {
         assert!(e.to_string().contains("radius_m"), "{e}");
         let e = cases(&base, &[Param::parse("radius_m=-1").unwrap()]).unwrap_err();
         assert!(e.to_string().contains("out of range"), "{e}");
+    }
+
+    #[test]
+    fn a_case_has_the_parameters_of_its_keys_set_one_by_one() {
+        let base = Scenario::resolve("paper-240m").unwrap();
+        let params = [
+            Param::parse("load=loaded,tare").unwrap(),
+            Param::parse("speed_kmh=45,60").unwrap(),
+            Param::parse("model.wagon.wedge.mu=0.3,0.4").unwrap(),
+            Param::parse("model.curve.cant_base_m=1.1,1.2").unwrap(),
+            Param::parse("saturation=wheel,point").unwrap(),
+        ];
+        let c = cases(&base, &params).unwrap();
+        assert_eq!(c.len(), 32);
+        for case in &c {
+            let mut one_by_one = base.clone();
+            for (k, v) in &case.values {
+                one_by_one = one_by_one.with(k, v).unwrap();
+            }
+            assert_eq!(case.scenario.params, one_by_one.params, "{:?}", case.values);
+            assert_eq!(case.scenario.spec, one_by_one.spec, "{:?}", case.values);
+        }
+    }
+
+    #[test]
+    fn a_case_is_checked_with_all_its_keys_set() {
+        // NOTE: mu_s = 0.1 alone is below the base's mu_k (0.22); with mu_k = 0.05 it is not.
+        let base = Scenario::resolve("paper-240m").unwrap();
+        let params = [
+            Param::parse("mu_s=0.1").unwrap(),
+            Param::parse("mu_k=0.05").unwrap(),
+        ];
+        let c = cases(&base, &params).unwrap();
+        assert_eq!(c[0].scenario.spec.mu_s, 0.1);
+        let e = cases(&base, &[Param::parse("mu_s=0.1").unwrap()]).unwrap_err();
+        assert!(
+            e.to_string().contains("kinetic friction cannot exceed"),
+            "{e}"
+        );
     }
 
     /// Regression (fuzz corpus `sweep_params`): a key of hundreds of characters was
