@@ -191,7 +191,7 @@ impl Scenario {
                     let value = value_of(item)
                         .ok_or_else(|| ScenarioError::at(origin, line, k, "expected a value"))?;
                     spec::check(key, &value).map_err(|m| ScenarioError::at(origin, line, k, m))?;
-                    spec.set(k, &value);
+                    spec.set(key, &value);
                 }
             }
         }
@@ -328,7 +328,7 @@ impl Scenario {
             spec::toml_string(&self.description)
         ));
         for k in &KEYS {
-            let value = self.spec.toml_value(k.name);
+            let value = self.spec.toml_value(k);
             if value.is_empty() {
                 continue;
             }

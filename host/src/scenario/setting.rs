@@ -17,7 +17,11 @@ use railslip_core::sim::SimParams;
 use super::model::{self, Override, OverrideError, Tree};
 use super::spec::{self, KEYS, Key, Load, Spec, Value};
 use super::{Scenario, ScenarioError, error};
-use crate::show::excerpt;
+use crate::show::{excerpt, excerpt_to};
+
+/// Characters of an origin that names several settings (`--param A=1 --param B=2`): about
+/// as long as one setting's, whose key and value are cut to 40 characters each.
+pub const ORIGIN_CHARS: usize = 100;
 
 /// A checked key and value.
 #[derive(Debug, Clone)]
@@ -92,8 +96,9 @@ impl Scenario {
     ///
     /// # Errors
     ///
-    /// An override that does not apply, or a check that fails; the error's origin is every
-    /// setting's `--param KEY=VALUE`. No settings: this scenario as it is (it was checked).
+    /// An override that does not apply, or a check that fails. The error's origin is the
+    /// `--param KEY=VALUE` of the setting at the error's key, else every setting's (cut to
+    /// [`ORIGIN_CHARS`]). No settings: this scenario as it is (it was checked).
     pub fn with_settings(
         &self,
         settings: &[&Setting],
@@ -102,16 +107,21 @@ impl Scenario {
         if settings.is_empty() {
             return Ok(self.clone());
         }
-        let origin = settings
-            .iter()
-            .map(|s| s.origin.as_str())
-            .collect::<Vec<_>>()
-            .join(" ");
+        // NOTE: up to eight settings of up to a hundred characters each: cut, as every
+        // quoted input is, so that a refusal stays one short line.
+        let joined: Vec<&str> = settings.iter().map(|s| s.origin.as_str()).collect();
+        let origin = excerpt_to(&joined.join(" "), ORIGIN_CHARS);
+        // NOTE: an error at one of the settings' keys names that setting whole.
+        let at_setting = |mut e: ScenarioError| {
+            let own = settings.iter().find(|s| e.key.as_ref() == Some(&s.key));
+            e.origin = own.map_or_else(|| origin.clone(), |s| s.origin.clone());
+            e
+        };
         let mut spec = self.spec.clone();
         let mut overrides = self.overrides.clone();
         for s in settings {
             match &s.what {
-                What::Key(k, v) => spec.set(k.name, v),
+                What::Key(k, v) => spec.set(k, v),
                 What::Model(o) => {
                     overrides.retain(|x| x.path != o.path);
                     overrides.push(o.clone());
@@ -120,15 +130,12 @@ impl Scenario {
         }
         let params = memo.params(&spec, &overrides);
         let mut s = Self::assemble(&self.name, &self.description, spec, overrides, params)
-            .map_err(|mut e| {
-                e.origin.clone_from(&origin);
-                e
-            })?;
-        s.origin = origin;
+            .map_err(at_setting)?;
+        s.origin.clone_from(&origin);
         s.written.clone_from(&self.written);
         s.written.extend(settings.iter().map(|s| s.key.clone()));
         match s.cross_check() {
-            Some(e) => Err(e),
+            Some(e) => Err(at_setting(e)),
             None => Ok(s),
         }
     }

@@ -213,13 +213,21 @@ pub struct Key {
     pub sets: &'static [&'static str],
     /// The names the core gives those parameters in its errors (`ParamError::name`).
     pub core: &'static [&'static str],
+    /// Sets the key's field of a [`Spec`] to a value ([`check`]ed before).
+    pub set: fn(&mut Spec, &Value),
+    /// The key's value in a [`Spec`] as TOML source text; empty when unset.
+    pub show: fn(&Spec) -> String,
 }
+
+/// The field of a key: how a [`Spec`] is set from its value, and shown as TOML.
+type Field = (fn(&mut Spec, &Value), fn(&Spec) -> String);
 
 const fn num(
     name: &'static str,
     (min, min_open, max): (f64, bool, f64),
     unit: &'static str,
     doc: &'static str,
+    (set, show): Field,
 ) -> Key {
     Key {
         name,
@@ -228,17 +236,21 @@ const fn num(
         doc,
         sets: &[],
         core: &[],
+        set,
+        show,
     }
 }
 
-const fn text(name: &'static str, allowed: &'static [&'static str], doc: &'static str) -> Key {
+const fn text(name: &'static str, kind: Kind, doc: &'static str, (set, show): Field) -> Key {
     Key {
         name,
-        kind: Kind::Text(allowed),
+        kind,
         unit: "",
         doc,
         sets: &[],
         core: &[],
+        set,
+        show,
     }
 }
 
@@ -249,6 +261,22 @@ impl Key {
     }
 }
 
+/// A number's value ([`check`]ed to be one).
+fn number(v: &Value) -> f64 {
+    match v {
+        Value::Number(x) => *x,
+        Value::Text(_) => f64::NAN,
+    }
+}
+
+/// A string's value ([`check`]ed to be one).
+fn string(v: &Value) -> String {
+    match v {
+        Value::Text(s) => s.clone(),
+        Value::Number(x) => x.to_string(),
+    }
+}
+
 /// Every scenario key, in the order `to_toml` writes them.
 pub const KEYS: [Key; 19] = [
     num(
@@ -256,15 +284,26 @@ pub const KEYS: [Key; 19] = [
         (3.6e-5, false, 180.0),
         "km/h",
         "running speed, km/h, in [3.6e-5, 180] (and above the lowest speed the step holds)",
+        (
+            |s, v| s.speed_kmh = number(v),
+            |s| format_float(s.speed_kmh),
+        ),
     )
     .setting(&["speed_mps"], &["sim.speed_mps"]),
-    num("radius_m", (0.0, true, 1e5), "m", "arc radius, m, > 0")
-        .setting(&["curve.radius_m"], &["alignment.radius_m"]),
+    num(
+        "radius_m",
+        (0.0, true, 1e5),
+        "m",
+        "arc radius, m, > 0",
+        (|s, v| s.radius_m = number(v), |s| format_float(s.radius_m)),
+    )
+    .setting(&["curve.radius_m"], &["alignment.radius_m"]),
     num(
         "cant_mm",
         (0.0, false, 200.0),
         "mm",
         "cant on the arc, mm, in [0, 200]",
+        (|s, v| s.cant_mm = number(v), |s| format_float(s.cant_mm)),
     )
     .setting(&["curve.cant_m"], &["alignment.cant_m"]),
     num(
@@ -272,6 +311,10 @@ pub const KEYS: [Key; 19] = [
         (0.0, false, 1e4),
         "m",
         "tangent before the curve, m, >= 0",
+        (
+            |s, v| s.lead_in_m = number(v),
+            |s| format_float(s.lead_in_m),
+        ),
     )
     .setting(&["curve.lead_in_m"], &["alignment.lead_in_m"]),
     num(
@@ -279,6 +322,10 @@ pub const KEYS: [Key; 19] = [
         (0.0, false, 1e4),
         "m",
         "each clothoid transition, m, >= 0",
+        (
+            |s, v| s.transition_m = number(v),
+            |s| format_float(s.transition_m),
+        ),
     )
     .setting(&["curve.transition_m"], &["alignment.transition_m"]),
     num(
@@ -286,6 +333,7 @@ pub const KEYS: [Key; 19] = [
         (0.0, false, 1e4),
         "m",
         "circular arc length, m, >= 0",
+        (|s, v| s.arc_m = number(v), |s| format_float(s.arc_m)),
     )
     .setting(&["curve.arc_m"], &["alignment.arc_m"]),
     num(
@@ -293,12 +341,31 @@ pub const KEYS: [Key; 19] = [
         (0.0, false, 1e4),
         "m",
         "tangent after the curve, m, >= 0",
+        (
+            |s, v| s.lead_out_m = number(v),
+            |s| format_float(s.lead_out_m),
+        ),
     )
     .setting(&["curve.lead_out_m"], &["alignment.lead_out_m"]),
     text(
         "direction",
-        &["left", "right"],
+        Kind::Text(&["left", "right"]),
         "which way the curve turns (left: the right rail is high)",
+        (
+            |s, v| {
+                s.direction = if string(v) == "right" {
+                    CurveDirection::Right
+                } else {
+                    CurveDirection::Left
+                }
+            },
+            |s| {
+                toml_string(match s.direction {
+                    CurveDirection::Left => "left",
+                    CurveDirection::Right => "right",
+                })
+            },
+        ),
     )
     .setting(&["curve.direction"], &[]),
     // NOTE: mu_s and mu_k together make the friction law, so `[model]` refuses all of it.
@@ -307,6 +374,7 @@ pub const KEYS: [Key; 19] = [
         (0.0, true, 2.0),
         "",
         "static friction coefficient, in (0, 2]",
+        (|s, v| s.mu_s = number(v), |s| format_float(s.mu_s)),
     )
     .setting(&["friction"], &["friction.mu_static"]),
     num(
@@ -314,33 +382,77 @@ pub const KEYS: [Key; 19] = [
         (0.0, true, 2.0),
         "",
         "kinetic friction coefficient, in (0, mu_s]",
+        (|s, v| s.mu_k = number(v), |s| format_float(s.mu_k)),
     )
     .setting(&["friction"], &["friction.mu_kinetic"]),
     text(
         "saturation",
-        &["wheel", "point"],
+        Kind::Text(&["wheel", "point"]),
         "what a two-point wheel saturates: wheel (its resultant against mu_s times its \
          total normal force, the paper's) or point (each contact point on its own)",
+        (
+            |s, v| {
+                s.saturation = if string(v) == "point" {
+                    SaturationRule::Point
+                } else {
+                    SaturationRule::Wheel
+                }
+            },
+            |s| {
+                toml_string(match s.saturation {
+                    SaturationRule::Point => "point",
+                    SaturationRule::Wheel => "wheel",
+                })
+            },
+        ),
     ),
     text(
         "wheel_profile",
-        &[],
+        Kind::Text(&[]),
         "wheel profile: new (worn shape), cone (1:20), worn, measured-worn or a profile file",
+        (
+            |s, v| s.wheel_profile = string(v),
+            |s| toml_string(&s.wheel_profile),
+        ),
     ),
     text(
         "rail_profile",
-        &[],
+        Kind::Text(&[]),
         "profile of both rails: default, measured-high, measured-low or a profile file",
+        (
+            |s, v| s.rail_profile = string(v),
+            |s| toml_string(&s.rail_profile),
+        ),
     ),
+    // NOTE: shown empty when unset, and to_toml leaves such keys out, so a scenario that
+    // does not name them prints as before.
     text(
         "rail_profile_high",
-        &[],
+        Kind::Text(&[]),
         "profile of the high (outer) rail instead of rail_profile (default: rail_profile)",
+        (
+            |s, v| s.rail_profile_high = Some(string(v)),
+            |s| {
+                s.rail_profile_high
+                    .as_deref()
+                    .map(toml_string)
+                    .unwrap_or_default()
+            },
+        ),
     ),
     text(
         "rail_profile_low",
-        &[],
+        Kind::Text(&[]),
         "profile of the low (inner) rail instead of rail_profile (default: rail_profile)",
+        (
+            |s, v| s.rail_profile_low = Some(string(v)),
+            |s| {
+                s.rail_profile_low
+                    .as_deref()
+                    .map(toml_string)
+                    .unwrap_or_default()
+            },
+        ),
     ),
     // NOTE: the track's step is the simulation's; `Simulation::new` sets it from step_s.
     num(
@@ -348,28 +460,43 @@ pub const KEYS: [Key; 19] = [
         (STEP_RANGE_S.min, false, STEP_RANGE_S.max),
         "s",
         "time step h, s, in [1e-6, 5e-4] (and within the explicit stability limit)",
+        (|s, v| s.step_s = number(v), |s| format_float(s.step_s)),
     )
     .setting(&["step_s", "track.time_step_s"], &["sim.step_s"]),
-    Key {
-        kind: Kind::Modes,
-        ..text(
-            "modes",
-            &[],
-            "Fourier modes per rail field: 32, 64, 128 or 256 (more modes need a smaller step_s)",
-        )
-    },
-    Key {
-        kind: Kind::WindowBays,
-        ..text(
-            "window_bays",
-            &[],
-            "sleeper bays in the track window: 30 or 60 (60 needs modes >= 64)",
-        )
-    },
+    text(
+        "modes",
+        Kind::Modes,
+        "Fourier modes per rail field: 32, 64, 128 or 256 (more modes need a smaller step_s)",
+        (|s, v| s.modes = number(v) as usize, |s| s.modes.to_string()),
+    ),
+    text(
+        "window_bays",
+        Kind::WindowBays,
+        "sleeper bays in the track window: 30 or 60 (60 needs modes >= 64)",
+        (
+            |s, v| s.window_bays = number(v) as usize,
+            |s| s.window_bays.to_string(),
+        ),
+    ),
     text(
         "load",
-        &["loaded", "tare"],
+        Kind::Text(&["loaded", "tare"]),
         "wagon parameter set: loaded or tare",
+        (
+            |s, v| {
+                s.load = if string(v) == "tare" {
+                    Load::Tare
+                } else {
+                    Load::Loaded
+                }
+            },
+            |s| {
+                toml_string(match s.load {
+                    Load::Loaded => "loaded",
+                    Load::Tare => "tare",
+                })
+            },
+        ),
     ),
 ];
 
@@ -452,95 +579,14 @@ pub fn check(key: &Key, value: &Value) -> Result<(), String> {
 }
 
 impl Spec {
-    /// Sets key `name` to `value` (already [`check`]ed).
-    pub fn set(&mut self, name: &str, value: &Value) {
-        let n = |v: &Value| match v {
-            Value::Number(x) => *x,
-            Value::Text(_) => f64::NAN,
-        };
-        let t = |v: &Value| match v {
-            Value::Text(s) => s.clone(),
-            Value::Number(x) => x.to_string(),
-        };
-        match name {
-            "speed_kmh" => self.speed_kmh = n(value),
-            "radius_m" => self.radius_m = n(value),
-            "cant_mm" => self.cant_mm = n(value),
-            "lead_in_m" => self.lead_in_m = n(value),
-            "transition_m" => self.transition_m = n(value),
-            "arc_m" => self.arc_m = n(value),
-            "lead_out_m" => self.lead_out_m = n(value),
-            "direction" => {
-                self.direction = if t(value) == "right" {
-                    CurveDirection::Right
-                } else {
-                    CurveDirection::Left
-                }
-            }
-            "mu_s" => self.mu_s = n(value),
-            "mu_k" => self.mu_k = n(value),
-            "saturation" => {
-                self.saturation = if t(value) == "point" {
-                    SaturationRule::Point
-                } else {
-                    SaturationRule::Wheel
-                }
-            }
-            "wheel_profile" => self.wheel_profile = t(value),
-            "rail_profile" => self.rail_profile = t(value),
-            "rail_profile_high" => self.rail_profile_high = Some(t(value)),
-            "rail_profile_low" => self.rail_profile_low = Some(t(value)),
-            "step_s" => self.step_s = n(value),
-            "modes" => self.modes = n(value) as usize,
-            "window_bays" => self.window_bays = n(value) as usize,
-            "load" => {
-                self.load = if t(value) == "tare" {
-                    Load::Tare
-                } else {
-                    Load::Loaded
-                }
-            }
-            _ => {}
-        }
+    /// Sets `key` to `value` (already [`check`]ed).
+    pub fn set(&mut self, key: &Key, value: &Value) {
+        (key.set)(self, value);
     }
 
-    /// The value of key `name` as TOML source text.
-    pub fn toml_value(&self, name: &str) -> String {
-        let f = |x: f64| format_float(x);
-        let s = |x: &str| toml_string(x);
-        match name {
-            "speed_kmh" => f(self.speed_kmh),
-            "radius_m" => f(self.radius_m),
-            "cant_mm" => f(self.cant_mm),
-            "lead_in_m" => f(self.lead_in_m),
-            "transition_m" => f(self.transition_m),
-            "arc_m" => f(self.arc_m),
-            "lead_out_m" => f(self.lead_out_m),
-            "direction" => s(match self.direction {
-                CurveDirection::Left => "left",
-                CurveDirection::Right => "right",
-            }),
-            "mu_s" => f(self.mu_s),
-            "mu_k" => f(self.mu_k),
-            "saturation" => s(match self.saturation {
-                SaturationRule::Point => "point",
-                SaturationRule::Wheel => "wheel",
-            }),
-            "wheel_profile" => s(&self.wheel_profile),
-            "rail_profile" => s(&self.rail_profile),
-            // NOTE: empty when unset, and to_toml leaves such keys out, so a scenario that
-            // does not name them prints as before.
-            "rail_profile_high" => self.rail_profile_high.as_deref().map(s).unwrap_or_default(),
-            "rail_profile_low" => self.rail_profile_low.as_deref().map(s).unwrap_or_default(),
-            "step_s" => f(self.step_s),
-            "modes" => self.modes.to_string(),
-            "window_bays" => self.window_bays.to_string(),
-            "load" => s(match self.load {
-                Load::Loaded => "loaded",
-                Load::Tare => "tare",
-            }),
-            _ => String::new(),
-        }
+    /// The value of `key` as TOML source text; empty when unset.
+    pub fn toml_value(&self, key: &Key) -> String {
+        (key.show)(self)
     }
 }
 

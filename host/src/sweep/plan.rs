@@ -233,6 +233,38 @@ mod tests {
         );
     }
 
+    /// Regression (fuzz corpus `sweep_params`, `crash-case-origin`): a case's error named
+    /// all its settings in full, eight `--param KEY=VALUE` of up to a hundred characters.
+    #[test]
+    fn a_case_of_many_long_settings_is_refused_in_one_short_line() {
+        let base = Scenario::resolve("paper-240m").unwrap();
+        let long = "A".repeat(300);
+        let mut params: Vec<Param> = (0..7)
+            .map(|i| Param::parse(&format!("model.wagon.{long}{i}=1.{long}")).unwrap())
+            .collect();
+        params.insert(0, Param::parse("speed_kmh=45,50").unwrap());
+        let e = cases(&base, &params).unwrap_err().to_string();
+        assert!(e.chars().count() < 300 && !e.contains('\n'), "{e}");
+        assert!(e.starts_with("--param model.wagon.AAA"), "{e}");
+        // An error of the whole case names the case's settings, cut.
+        let text_keys = [
+            "wheel_profile",
+            "rail_profile",
+            "rail_profile_high",
+            "rail_profile_low",
+        ];
+        let params: Vec<Param> = std::iter::once("speed_kmh=1e-4".to_string())
+            .chain(text_keys.iter().map(|k| format!("{k}={long}")))
+            .map(|p| Param::parse(&p).unwrap())
+            .collect();
+        let e = cases(&base, &params).unwrap_err().to_string();
+        assert!(e.chars().count() < 300 && !e.contains('\n'), "{e}");
+        assert!(
+            e.starts_with("--param speed_kmh=1e-4 --param wheel_profile=AAA"),
+            "{e}"
+        );
+    }
+
     /// Regression (fuzz corpus `sweep_params`): a key of hundreds of characters was
     /// quoted whole, in the origin and the key, making a refusal of any length.
     #[test]
