@@ -291,6 +291,24 @@ mod tests {
     }
 
     #[test]
+    fn every_path_a_key_sets_is_in_the_model_and_refused_naming_the_key() {
+        let base = SimParams::paper_240m();
+        let t = tree(&base).unwrap();
+        for k in &spec::KEYS {
+            for path in k.sets {
+                let node = path.split('.').try_fold(&t, |n, part| n.get(part));
+                assert!(node.is_some(), "{} sets {path}, not in the model", k.name);
+                let e = apply(&base, &[o(path, 1.0.into())]).unwrap_err();
+                assert!(
+                    e.message.contains(&format!("`{}`", k.name)),
+                    "{}",
+                    e.message
+                );
+            }
+        }
+    }
+
+    #[test]
     fn the_leaf_list_covers_the_model_but_not_the_owned_paths() {
         let l = leaves(&SimParams::paper_240m());
         let has = |p: &str| l.iter().any(|(x, _)| x == p);
