@@ -37,9 +37,8 @@ pub struct Setting {
 #[derive(Debug, Clone)]
 enum What {
     Key(&'static Key, Value),
-    // NOTE: a path is checked where it is applied (`model::apply`), once per combination
-    // of overrides (`Memo`), not once per case: the tree it is checked against is built
-    // there anyway.
+    // NOTE: a path is checked where it is applied (`model::Tree::apply`), against the
+    // tree kept there, once per combination of overrides (`Memo`), not once per case.
     Model(Override),
 }
 
@@ -181,11 +180,15 @@ impl Memo {
         if overrides.is_empty() {
             return Ok(spec.sim_params());
         }
+        if !self.keep {
+            let mut p = model::apply(&spec.model_base(), overrides)?;
+            spec.set_owned(&mut p);
+            return Ok(p);
+        }
         let base = (spec.load, spec.saturation == SaturationRule::Point);
         let key = (base.0, base.1, overrides.to_vec());
         let mut p = match self.done.get(&key) {
             Some(p) => *p,
-            None if !self.keep => model::apply(&spec.model_base(), overrides)?,
             None => {
                 let tree = match self.trees.entry(base) {
                     Entry::Occupied(t) => t.into_mut(),
