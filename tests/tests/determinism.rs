@@ -28,10 +28,10 @@ use serde_json::{Value, json};
 const CHECKPOINTS: [u64; 4] = [0, 1, 500, 3000];
 
 /// Step counts of the golden hashes: the start, the first steps, past the first window
-/// jump, and 80 000 steps of the scenarios' 5e-5 s, 4 s: 56 m at 50 km/h, which takes the
-/// leading bogie 20 m into the entry transition, where curvature and cant (and so the
-/// radius and cant cases) differ.
-const GOLDEN_STEPS: [u64; 4] = [0, 10, 3000, 80_000];
+/// jump (2.7 m, 7 800 steps), and 160 000 steps of the scenarios' 2.5e-5 s, 4 s: 56 m at
+/// 50 km/h, which takes the leading bogie 20 m into the entry transition, where curvature
+/// and cant (and so the radius and cant cases) differ.
+const GOLDEN_STEPS: [u64; 4] = [0, 10, 10_000, 160_000];
 
 /// The child-process mode of this test binary (see [`two_processes_agree`]).
 const CHILD_ENV: &str = "RAILSLIP_DETERMINISM_CHILD";
