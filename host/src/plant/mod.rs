@@ -141,9 +141,10 @@ pub fn build(
         t: &ContactTable,
     ) -> Result<Box<dyn Plant>, ConfigError> {
         // NOTE: `new()` returns the simulation by value (core has no allocator), so the
-        // struct (342 KiB at 256 modes, twice that at 512) and the static equilibrium's work sit on the stack
-        // before the box takes them: more than a test thread's or a library caller's
-        // stack. They get a thread of their own; construction runs once, before any loop.
+        // struct (342 KiB at 256 modes, twice that at 512) and the static equilibrium's
+        // work sit on the stack before the box takes them: more than a test thread's or a
+        // library caller's stack. They get a thread of their own; construction runs once,
+        // before any loop.
         std::thread::scope(|scope| {
             std::thread::Builder::new()
                 .name("railslip-plant-build".into())
