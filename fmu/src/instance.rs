@@ -29,7 +29,8 @@ use crate::logger::Logger;
 
 /// Stack of the thread that builds the plant, bytes: `Simulation::new` (the static
 /// equilibrium, the stability check) is unbounded work done once, and the importer's
-/// thread may have a small stack. `railslip sweep` gives its workers the same.
+/// thread may have a small stack. The thread is also where a panic of the build stops, so
+/// that it never unwinds into the importer's C code.
 const BUILD_STACK_BYTES: usize = 64 << 20;
 
 /// How far a communication step may be from a whole number n ≥ 1 of internal steps,

@@ -6,10 +6,6 @@
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// Stack of each worker thread, bytes: a simulation of the largest mode count is built on
-/// it by value before it is boxed.
-const WORKER_STACK_BYTES: usize = 64 << 20;
-
 /// `f` of every item on `jobs` threads, in item order. After the first error no further
 /// item is started (those running finish); the error of the lowest failed item is returned.
 ///
@@ -43,8 +39,9 @@ where
     std::thread::scope(|scope| {
         let mut started = 0;
         for _ in 0..jobs.clamp(1, items.len().max(1)) {
-            // NOTE: the largest plants (256 modes) are built by value on the worker's stack.
-            let worker = std::thread::Builder::new().stack_size(WORKER_STACK_BYTES);
+            // NOTE: a worker needs no large stack: `plant::build` constructs each plant on
+            // a thread of its own, and a step is bounded (tests/tests/stack.rs).
+            let worker = std::thread::Builder::new();
             if worker.spawn_scoped(scope, work).is_ok() {
                 started += 1;
             }

@@ -87,11 +87,9 @@ fn runs(name: &str, resolutions: &[Resolution]) -> Vec<Point> {
         let handles: Vec<_> = resolutions
             .iter()
             .map(|r| {
-                // NOTE: 256-mode plants are built by value on the thread's stack.
-                std::thread::Builder::new()
-                    .stack_size(64 << 20)
-                    .spawn_scoped(scope, || point(&base, *r))
-                    .expect("run thread")
+                // NOTE: an ordinary thread: `plant::build` gives each construction a
+                // thread with the stack it needs.
+                scope.spawn(|| point(&base, *r))
             })
             .collect();
         handles

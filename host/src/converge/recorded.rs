@@ -21,45 +21,31 @@ pub struct ResolutionSummary {
     pub study: String,
 }
 
-/// The study's verdicts: (modes, step s, window bays, verdict).
-const RECORDED: [(usize, f64, usize, &str); 6] = [
+/// The study's verdicts: (modes, steps in s, window bays, verdict).
+const RECORDED: [(usize, &[f64], usize, &str); 4] = [
     (
         SCENARIO_MODES,
-        SCENARIO_STEP_S,
+        &[SCENARIO_STEP_S],
         crate::plant::WINDOW_BAYS,
         "converged on paper-240m and paper-420m (the default)",
     ),
     (
         128,
-        5e-5,
-        30,
-        "converged on paper-420m; not on paper-240m (wheelset 2 high's peak creep force \
-         factor 2.5 % below 256 modes)",
-    ),
-    (
-        128,
-        2.5e-5,
+        &[5e-5, 2.5e-5],
         30,
         "converged on paper-420m; not on paper-240m (wheelset 2 high's peak creep force \
          factor 2.5 % below 256 modes)",
     ),
     (
         64,
-        1e-4,
-        30,
-        "not converged: on paper-420m wheelset 3 high's harmonics and margin move with the \
-         modes",
-    ),
-    (
-        64,
-        5e-5,
+        &[1e-4, 5e-5],
         30,
         "not converged: on paper-420m wheelset 3 high's harmonics and margin move with the \
          modes",
     ),
     (
         32,
-        1e-4,
+        &[1e-4],
         30,
         "not converged: keeps 6 % of the sleeper support's stiffness variation; verdicts \
          only, not corrugation numbers",
@@ -71,8 +57,10 @@ impl ResolutionSummary {
     pub fn of(modes: usize, step_s: f64, window_bays: usize) -> Self {
         let study = RECORDED
             .iter()
-            .find(|(m, h, b, _)| {
-                *m == modes && *b == window_bays && (step_s / h - 1.0).abs() < 1e-9
+            .find(|(m, steps, b, _)| {
+                *m == modes
+                    && *b == window_bays
+                    && steps.iter().any(|h| (step_s / h - 1.0).abs() < 1e-9)
             })
             .map_or_else(
                 || "not studied; `railslip converge` judges it".to_string(),
@@ -99,8 +87,8 @@ impl ResolutionSummary {
 mod tests {
     use super::*;
 
-    /// The default is recorded as converged, and every other entry is a distinct
-    /// resolution (a duplicate would shadow a verdict).
+    /// The default is recorded as converged, and no resolution has two entries (a second
+    /// would be shadowed).
     #[test]
     fn the_default_is_recorded_and_entries_are_distinct() {
         let d = ResolutionSummary::of(SCENARIO_MODES, SCENARIO_STEP_S, crate::plant::WINDOW_BAYS);
@@ -110,15 +98,12 @@ mod tests {
             "{}",
             d.study
         );
-        for (i, a) in RECORDED.iter().enumerate() {
-            for b in &RECORDED[i + 1..] {
-                assert!(
-                    !(a.0 == b.0 && a.2 == b.2 && a.1 == b.1),
-                    "duplicate entry {} @ {:e}",
-                    a.0,
-                    a.1
-                );
-            }
+        let all: Vec<(usize, u64, usize)> = RECORDED
+            .iter()
+            .flat_map(|(m, steps, b, _)| steps.iter().map(move |h| (*m, h.to_bits(), *b)))
+            .collect();
+        for (i, a) in all.iter().enumerate() {
+            assert!(!all[i + 1..].contains(a), "duplicate entry {a:?}");
         }
         assert!(
             ResolutionSummary::of(512, 1.25e-5, 30)

@@ -145,17 +145,19 @@ pub fn build(
         // work sit on the stack before the box takes them: more than a test thread's or a
         // library caller's stack. They get a thread of their own; construction runs once,
         // before any loop.
+        // NOTE: captures a copy and a reference only, so it is `Copy`: the same builder
+        // runs on the caller's stack when no thread is to be had (enough for the smaller
+        // sizes).
+        let make = || -> Result<Box<dyn Plant>, ConfigError> {
+            Ok(Box::new(Simulation::<M, S>::new(p, t)?))
+        };
         std::thread::scope(|scope| {
             std::thread::Builder::new()
                 .name("railslip-plant-build".into())
                 .stack_size(BUILD_STACK_BYTES)
-                .spawn_scoped(scope, || -> Result<Box<dyn Plant>, ConfigError> {
-                    Ok(Box::new(Simulation::<M, S>::new(p, t)?))
-                })
+                .spawn_scoped(scope, make)
                 .map_or_else(
-                    // NOTE: no thread to be had: build on the caller's stack, which is
-                    // enough for the smaller sizes.
-                    |_| Ok(Box::new(Simulation::<M, S>::new(p, t)?) as Box<dyn Plant>),
+                    |_| make(),
                     |h| {
                         h.join()
                             .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
