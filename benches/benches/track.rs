@@ -44,12 +44,8 @@ const OFFSETS_M: [f64; 4] = [0.0, 1.7, 4.2, 5.9];
 /// Vehicle speed, m/s (50 km/h, the paper's).
 const SPEED_MPS: f64 = 50.0 / 3.6;
 
-fn params() -> TrackParams {
-    TrackParams {
-        time_step_s: 5e-5,
-        ..TrackParams::default()
-    }
-}
+/// The time step, s.
+const STEP_S: f64 = 5e-5;
 
 struct Timing {
     modes: usize,
@@ -76,7 +72,7 @@ trait Measure {
 
 impl<const MODES: usize, const SUPPORTS: usize> Case<MODES, SUPPORTS> {
     fn new() -> Self {
-        let track = Box::new(ModalTrack::<MODES, SUPPORTS>::new(params()).expect("valid size"));
+        let track = Box::new(ModalTrack::<MODES, SUPPORTS>::new(TrackParams::default(), STEP_S).expect("valid size"));
         // The leading contact starts just behind the set point, so the run includes jumps.
         let lead_m = track.window_length_m() - track.params().window.lead_margin_m - 2.0;
         let mut case = Self {
@@ -116,7 +112,7 @@ impl<const MODES: usize, const SUPPORTS: usize> Case<MODES, SUPPORTS> {
             }
         }
         track.solve();
-        self.lead_m += SPEED_MPS * track.params().time_step_s;
+        self.lead_m += SPEED_MPS * track.time_step_s();
         track.shift_window_if_due(self.lead_m);
     }
 }
@@ -211,7 +207,7 @@ fn main() {
     println!(
         "railslip track step: two rails, 8 moving contacts, h = {} s, fastest of {rounds} \
          round-robin batches of ~10 ms{}",
-        params().time_step_s,
+        STEP_S,
         if quick {
             " (quick mode: pass --bench for stable numbers)"
         } else {

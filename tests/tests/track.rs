@@ -15,6 +15,9 @@ use railslip_tests::{railslip_json, railslip_rejects};
 
 const SPACING_M: f64 = 0.685;
 
+/// The time step of the time-stepping checks, s.
+const STEP_S: f64 = 1e-4;
+
 fn model(modes: usize, bays: usize) -> TrackModel {
     build_model(modes, bays, TrackParams::default()).expect("supported size")
 }
@@ -433,7 +436,7 @@ proptest::proptest! {
         // Rails × fields × modes.
         entries in proptest::collection::vec(-0.5..0.5_f64, 2 * 5 * 32),
     ) {
-        let track = Box::new(ModalTrack::<32, 15>::new(TrackParams::default()).unwrap());
+        let track = Box::new(ModalTrack::<32, 15>::new(TrackParams::default(), STEP_S).unwrap());
         let m = TrackModel::from_track(&track);
         let mut x = ModalVector::<32>::ZERO;
         for (v, e) in x.values.iter_mut().flatten().flatten().zip(&entries) {
@@ -486,7 +489,7 @@ fn time_stepping_settles_to_the_host_static_solution() {
         },
         ..TrackParams::default()
     };
-    let mut track = Box::new(ModalTrack::<64, 31>::new(params).unwrap());
+    let mut track = Box::new(ModalTrack::<64, 31>::new(params, STEP_S).unwrap());
     let m = TrackModel::from_track(&track);
     for at in [Position::Midspan, Position::Sleeper] {
         track.reset();
@@ -528,9 +531,9 @@ fn time_stepping_settles_to_the_host_static_solution() {
 /// each jump itself changes it by less than 1 %.
 #[test]
 fn a_window_jump_under_a_moving_load_keeps_the_contact_deflection() {
-    let mut small = Box::new(ModalTrack::<64, 15>::new(TrackParams::default()).unwrap());
-    let mut large = Box::new(ModalTrack::<128, 31>::new(TrackParams::default()).unwrap());
-    let h = TrackParams::default().time_step_s;
+    let mut small = Box::new(ModalTrack::<64, 15>::new(TrackParams::default(), STEP_S).unwrap());
+    let mut large = Box::new(ModalTrack::<128, 31>::new(TrackParams::default(), STEP_S).unwrap());
+    let h = STEP_S;
     let speed = 50.0 / 3.6;
     let static_w = 0.85e-3;
     let static_v = 1.5e-3;

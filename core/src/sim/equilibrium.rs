@@ -73,7 +73,7 @@ pub(super) fn place_track<const MODES: usize, const SUPPORTS: usize>(
     }
     track.window.start_m = lead_m - lead_in_window_m;
     debug_assert!(trail_m - track.window.start_m >= margin_m);
-    Ok(ModalTrack::new(track)?)
+    Ok(ModalTrack::new(track, params.step_s)?)
 }
 
 /// Finds the static equilibrium and stores it as the simulation's state (see the module

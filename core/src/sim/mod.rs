@@ -131,8 +131,6 @@ impl<const MODES: usize, const SUPPORTS: usize> Simulation<MODES, SUPPORTS> {
     /// the explicit terms.
     pub fn new(params: SimParams, table: &ContactTable) -> Result<Self, ConfigError> {
         params.validate()?;
-        let mut params = params;
-        params.track.time_step_s = params.step_s;
         let alignment = Alignment::new(params.curve)?;
         let laws = ContactLaws::new(table, params.elastic)?;
         let conditions = contact_conditions(&params, table)?;

@@ -33,8 +33,8 @@ pub const STEP_RANGE_S: ValidRange = ValidRange::closed(1e-6, 5e-4);
 pub struct SimParams {
     /// The wagon. Default: [`WagonParams::loaded`].
     pub wagon: WagonParams,
-    /// The track; its `time_step_s` is overwritten with [`Self::step_s`] and its window
-    /// start is placed by `Simulation::new` around the wagon. Default AS 60 on 0.685 m.
+    /// The track; it is stepped by [`Self::step_s`] and its window start is placed by
+    /// `Simulation::new` around the wagon. Default AS 60 on 0.685 m.
     pub track: TrackParams,
     /// The alignment. Default: the paper's 240 m curve ([`CurveParams::paper_240m`]).
     pub curve: CurveParams,

@@ -138,12 +138,13 @@ pub fn explicit_ratio(
 }
 
 /// ρ_e of a whole track configuration: the larger of the vertical and the lateral–roll
-/// ratios for `modes` per field over `bays` sleeper bays with `params` (spacing, time step,
-/// rail masses, support equivalents). Dimensionless; the track constructor requires < 1.
-pub fn support_ratio(params: &TrackParams, modes: usize, bays: usize) -> f64 {
+/// ratios for `modes` per field over `bays` sleeper bays with `params` (spacing, rail
+/// masses, support equivalents) at time step `time_step_s` = h. Dimensionless; the track
+/// constructor requires < 1.
+pub fn support_ratio(params: &TrackParams, time_step_s: f64, modes: usize, bays: usize) -> f64 {
     let support = params.support.equivalent();
     let rail = &params.rail;
-    let (s, h) = (params.sleeper_spacing_m, params.time_step_s);
+    let (s, h) = (params.sleeper_spacing_m, time_step_s);
     let aliases = alias_count(modes, bays);
     let rho_a = rail.mass_per_length_kg_per_m();
     let rho_ip = rail.density_kg_m3 * rail.polar_moment_m4;

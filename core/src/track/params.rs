@@ -8,9 +8,8 @@ use crate::{ParamError, ValidRange};
 /// Sleeper spacings accepted, m: 0.3 … 1.0 (the default 0.685 m is docs/parameters.md §2).
 pub const SLEEPER_SPACING_RANGE_M: ValidRange = ValidRange::closed(0.3, 1.0);
 
-/// Time steps accepted, s: (0, 1e-2]. The explicit support terms set a tighter,
-/// configuration-dependent limit, checked by the track constructor
-/// ([`super::newmark`]).
+/// Time steps accepted by the track constructor, s: (0, 1e-2]. The explicit support terms
+/// set a tighter, configuration-dependent limit, also checked there ([`super::newmark`]).
 pub const TIME_STEP_RANGE_S: ValidRange = ValidRange {
     min: 0.0,
     max: 1e-2,
@@ -19,7 +18,9 @@ pub const TIME_STEP_RANGE_S: ValidRange = ValidRange {
 };
 
 /// The modal track's parameters. The window length is not a parameter: it is
-/// (`SUPPORTS` + 1)·`sleeper_spacing_m`, always a whole number of bays.
+/// (`SUPPORTS` + 1)·`sleeper_spacing_m`, always a whole number of bays. Nor is the time
+/// step: it is the simulation's, given to the constructor
+/// ([`ModalTrack::new`](super::ModalTrack::new)).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -30,9 +31,6 @@ pub struct TrackParams {
     pub support: SupportLayer,
     /// Sleeper spacing s, m, in 0.3 … 1.0. Default 0.685 (docs/parameters.md §2).
     pub sleeper_spacing_m: f64,
-    /// Integration time step h, s, in (0, 0.01]. Default 1e-4 (docs/models.md §6: about
-    /// 1e-4 s for the implicit scheme).
-    pub time_step_s: f64,
     /// Window position and jump rule.
     pub window: WindowParams,
 }
@@ -43,7 +41,6 @@ impl TrackParams {
         rail: RailSection::AS60,
         support: SupportLayer::DEFAULT,
         sleeper_spacing_m: 0.685,
-        time_step_s: 1e-4,
         window: WindowParams::DEFAULT,
     };
 
@@ -60,7 +57,6 @@ impl TrackParams {
             self.sleeper_spacing_m,
             SLEEPER_SPACING_RANGE_M,
         )?;
-        ParamError::check("track.time_step_s", self.time_step_s, TIME_STEP_RANGE_S)?;
         self.window.validate()?;
         Ok(())
     }

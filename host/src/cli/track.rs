@@ -3,6 +3,7 @@
 
 use clap::{Args, Subcommand, ValueEnum};
 use railslip_core::track::timoshenko::{Plane, pinned_pinned_closed_form_hz};
+use railslip_core::sim::DEFAULT_STEP_S;
 use railslip_core::track::{TrackParams, newmark};
 use railslip_core::{ParamError, ValidRange};
 use serde::Serialize;
@@ -202,7 +203,7 @@ pub struct ModesReport {
     pub window_bays: usize,
     /// L_w, m.
     pub window_m: f64,
-    /// The default time step, s.
+    /// The default time step, s ([`DEFAULT_STEP_S`]).
     pub time_step_s: f64,
     /// The explicit-support stability ratio ρ_e at that step (< 1 to time-step).
     pub newmark_explicit_ratio: f64,
@@ -270,8 +271,13 @@ pub fn modes(size: SizeArgs) -> Result<ModesReport, HostError> {
         modes: model.modes,
         window_bays: model.bays,
         window_m: model.window_m,
-        time_step_s: defaults.time_step_s,
-        newmark_explicit_ratio: newmark::support_ratio(&defaults, model.modes, model.bays),
+        time_step_s: DEFAULT_STEP_S,
+        newmark_explicit_ratio: newmark::support_ratio(
+            &defaults,
+            DEFAULT_STEP_S,
+            model.modes,
+            model.bays,
+        ),
     })
 }
 

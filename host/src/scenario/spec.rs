@@ -456,7 +456,7 @@ pub const KEYS: [Key; 19] = [
             },
         ),
     ),
-    // NOTE: the track's step is the simulation's; `Simulation::new` sets it from step_s.
+    // NOTE: the track is stepped by the simulation's step (`Simulation::new`).
     num(
         "step_s",
         (STEP_RANGE_S.min, false, STEP_RANGE_S.max),
@@ -464,7 +464,7 @@ pub const KEYS: [Key; 19] = [
         "time step h, s, in [1e-6, 5e-4] (and within the explicit stability limit)",
         (|s, v| s.step_s = number(v), |s| format_float(s.step_s)),
     )
-    .setting(&["step_s", "track.time_step_s"], &["sim.step_s"]),
+    .setting(&["step_s"], &["sim.step_s"]),
     text(
         "modes",
         Kind::Modes,

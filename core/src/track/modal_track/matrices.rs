@@ -145,7 +145,7 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
         let vkv = st.velocity.dot(&tmp);
         self.apply_support_damping(&st.velocity, &mut tmp);
         let vcv = st.velocity.dot(&tmp);
-        let h = self.params.time_step_s;
+        let h = self.time_step_s;
         let correction = 0.5 * (BETA * h * h * vkv + GAMMA * h * vcv);
         TrackEnergy {
             kinetic_j,

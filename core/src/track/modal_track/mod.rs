@@ -12,12 +12,12 @@ mod step;
 use super::error::TrackError;
 use super::modes::{Harmonics, PointShapes, scatter, series_sum, series_sums};
 use super::newmark;
-use super::params::TrackParams;
+use super::params::{TIME_STEP_RANGE_S, TrackParams};
 use super::projection::Projection;
 use super::state::{Field, ModalVector, RailContactPoint, RailLoad, RailPoint, TrackState};
 use super::support::SupportEquivalent;
 use super::timoshenko::{BendingMode, Plane, TorsionMode};
-use crate::Side;
+use crate::{ParamError, Side};
 use crate::numerics::newmark::{BETA, GAMMA};
 
 const LAT: usize = Field::Lateral.index();
@@ -122,7 +122,7 @@ pub struct TrackEnergy {
 /// use railslip_core::Side;
 /// use railslip_core::track::{ModalTrack, PointLoad, RailLoad, TrackParams};
 /// // 32 modes per field over 16 bays (10.96 m), default AS 60 track.
-/// let mut track = ModalTrack::<32, 15>::new(TrackParams::default())?;
+/// let mut track = ModalTrack::<32, 15>::new(TrackParams::default(), 1e-4)?; // h = 0.1 ms
 /// let x = 5.0; // m, ground position (the window starts at 0)
 /// let wheel = [PointLoad { rail: Side::Left, x_m: x, load: RailLoad::vertical(100e3) }];
 /// for _ in 0..2000 {
@@ -135,6 +135,8 @@ pub struct TrackEnergy {
 #[derive(Debug, Clone)]
 pub struct ModalTrack<const MODES: usize, const SUPPORTS: usize> {
     params: TrackParams,
+    /// The time step h, s.
+    time_step_s: f64,
     support: SupportEquivalent,
     window_m: f64,
     jump_m: f64,
@@ -160,7 +162,9 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
     /// Sleeper bays in the window, `SUPPORTS + 1`.
     pub const BAYS: usize = SUPPORTS + 1;
 
-    /// Validates `params` against the sizes and builds the track at rest.
+    /// Validates `params` and the time step h = `time_step_s` (s) against the sizes and
+    /// builds the track at rest, to be stepped by h. In a simulation h is the simulation's
+    /// step (`SimParams::step_s`).
     ///
     /// Precomputes the per-mode blocks and their Newmark inverses, the mode shapes at the
     /// sleepers and the jump projections. O(MODES² + SUPPORTS·MODES) time.
@@ -168,15 +172,17 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
     /// # Errors
     ///
     /// - [`TrackError::Param`] for any out-of-range parameter (non-positive stiffness,
-    ///   spacing, density, section constant, step, …);
+    ///   spacing, density, section constant, …), or a step outside [`TIME_STEP_RANGE_S`]
+    ///   (named `track.time_step_s`);
     /// - [`TrackError::TooFewBays`] if `SUPPORTS` = 0;
     /// - [`TrackError::TooFewModes`] if `MODES` < bays (a bay would not be resolved);
     /// - [`TrackError::JumpBays`], [`TrackError::LeadMargin`] for a jump rule that would
     ///   leave the leading contact outside the window;
     /// - [`TrackError::StepTooLarge`] if the explicit support terms would be unstable
     ///   (ratio ρ_e ≥ 1, [`super::newmark`]).
-    pub fn new(params: TrackParams) -> Result<Self, TrackError> {
+    pub fn new(params: TrackParams, time_step_s: f64) -> Result<Self, TrackError> {
         params.validate()?;
+        ParamError::check("track.time_step_s", time_step_s, TIME_STEP_RANGE_S)?;
         let bays = Self::BAYS;
         if SUPPORTS == 0 {
             return Err(TrackError::TooFewBays { bays });
@@ -203,10 +209,10 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
         }
         let support = params.support.equivalent();
         let rail = params.rail;
-        let h = params.time_step_s;
+        let h = time_step_s;
         let alpha = rail.stiffness_damping_s;
         let aliases = newmark::alias_count(MODES, bays);
-        let explicit_ratio = newmark::support_ratio(&params, MODES, bays);
+        let explicit_ratio = newmark::support_ratio(&params, h, MODES, bays);
         if explicit_ratio.is_nan() || explicit_ratio >= 1.0 {
             return Err(TrackError::StepTooLarge {
                 time_step_s: h,
@@ -216,6 +222,7 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
 
         let mut track = Self {
             params,
+            time_step_s: h,
             support,
             window_m,
             jump_m,
@@ -282,6 +289,11 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
     /// The parameters the track was built with.
     pub fn params(&self) -> &TrackParams {
         &self.params
+    }
+
+    /// The time step h the track was built for, s.
+    pub fn time_step_s(&self) -> f64 {
+        self.time_step_s
     }
 
     /// The one-layer equivalent support per rail seat.

@@ -13,7 +13,7 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
     /// Stage 1, predict: q̃ = q + h q̇ + h²/4 q̈, q̃̇ = q̇ + h/2 q̈ (in place). O(MODES)
     /// per field. After this, [`Self::rail_point`] reports the predicted state.
     pub fn predict(&mut self) {
-        let h = self.params.time_step_s;
+        let h = self.time_step_s;
         let (hq, hv) = (BETA * h * h, GAMMA * h);
         let st = &mut self.state;
         // NOTE: one flat loop over every rail, field and mode (the same operations on each
@@ -79,7 +79,7 @@ impl<const MODES: usize, const SUPPORTS: usize> ModalTrack<MODES, SUPPORTS> {
             self.predict();
         }
         self.support_forces();
-        let h = self.params.time_step_s;
+        let h = self.time_step_s;
         let (hq, hv) = (BETA * h * h, GAMMA * h);
         let alpha = self.params.rail.stiffness_damping_s;
         let st = &mut self.state;

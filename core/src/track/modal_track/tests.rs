@@ -16,6 +16,10 @@ fn params() -> TrackParams {
     TrackParams::default()
 }
 
+/// The time step of the tests, s: 1e-4 (docs/models.md §6: about 1e-4 s for the implicit
+/// scheme).
+const H: f64 = 1e-4;
+
 /// Entries for [`modal_from`]: enough for any mode count the tests use (up to 64).
 const ENTRIES: usize = RAILS * FIELDS * 64;
 
@@ -51,7 +55,7 @@ fn smooth<const M: usize>(k: f64) -> ModalVector<M> {
 
 #[test]
 fn defaults_build_and_report_their_geometry() {
-    let t = Small::new(params()).unwrap();
+    let t = Small::new(params(), H).unwrap();
     assert_eq!(Small::BAYS, 16);
     assert!((t.window_length_m() - 16.0 * 0.685).abs() < 1e-12);
     assert!((t.jump_length_m() - 4.0 * 0.685).abs() < 1e-12);
@@ -67,7 +71,7 @@ fn defaults_build_and_report_their_geometry() {
 
 #[test]
 fn too_few_modes_for_the_window_is_rejected() {
-    let e = ModalTrack::<16, 31>::new(params()).unwrap_err();
+    let e = ModalTrack::<16, 31>::new(params(), H).unwrap_err();
     assert_eq!(
         e,
         TrackError::TooFewModes {
@@ -76,18 +80,18 @@ fn too_few_modes_for_the_window_is_rejected() {
         }
     );
     // Exactly one mode per bay is enough.
-    ModalTrack::<16, 15>::new(params()).unwrap();
+    ModalTrack::<16, 15>::new(params(), H).unwrap();
 }
 
 #[test]
 fn a_window_without_sleepers_is_rejected() {
-    let e = ModalTrack::<8, 0>::new(params()).unwrap_err();
+    let e = ModalTrack::<8, 0>::new(params(), H).unwrap_err();
     assert_eq!(e, TrackError::TooFewBays { bays: 1 });
 }
 
 #[test]
 fn non_positive_physical_parameters_are_rejected_with_their_name() {
-    let cases: [(TrackParams, &str); 6] = [
+    let cases: [(TrackParams, &str); 5] = [
         (
             TrackParams {
                 sleeper_spacing_m: 0.0,
@@ -135,19 +139,16 @@ fn non_positive_physical_parameters_are_rejected_with_their_name() {
             },
             "track.rail.area_m2",
         ),
-        (
-            TrackParams {
-                time_step_s: f64::NAN,
-                ..params()
-            },
-            "track.time_step_s",
-        ),
     ];
     for (p, name) in cases {
-        match Small::new(p) {
+        match Small::new(p, H) {
             Err(TrackError::Param(e)) => assert_eq!(e.name, name),
             other => panic!("{name}: expected a parameter error, got {other:?}"),
         }
+    }
+    match Small::new(params(), f64::NAN) {
+        Err(TrackError::Param(e)) => assert_eq!(e.name, "track.time_step_s"),
+        other => panic!("expected a parameter error for the step, got {other:?}"),
     }
 }
 
@@ -157,7 +158,7 @@ fn jump_rules_that_lose_the_contact_are_rejected() {
     let e = Small::new(with(WindowParams {
         jump_bays: 0,
         ..WindowParams::DEFAULT
-    }))
+    }), H)
     .unwrap_err();
     assert_eq!(
         e,
@@ -169,7 +170,7 @@ fn jump_rules_that_lose_the_contact_are_rejected() {
     let e = Small::new(with(WindowParams {
         jump_bays: 16,
         ..WindowParams::DEFAULT
-    }))
+    }), H)
     .unwrap_err();
     assert_eq!(
         e,
@@ -181,7 +182,7 @@ fn jump_rules_that_lose_the_contact_are_rejected() {
     let e = Small::new(with(WindowParams {
         lead_margin_m: 9.0,
         ..WindowParams::DEFAULT
-    }))
+    }), H)
     .unwrap_err();
     assert!(
         matches!(e, TrackError::LeadMargin { max_m, .. } if (max_m - 12.0 * 0.685).abs() < 1e-12)
@@ -192,18 +193,14 @@ fn jump_rules_that_lose_the_contact_are_rejected() {
 fn a_step_too_large_for_the_explicit_supports_is_rejected() {
     // 128 modes on 16 bays: 8 modes alias onto each sleeper pattern; at 4e-4 s the explicit
     // support terms are unstable (ρ_e > 1), at the default 1e-4 s they are not.
-    let p = TrackParams {
-        time_step_s: 4e-4,
-        ..params()
-    };
-    match ModalTrack::<128, 15>::new(p) {
+    match ModalTrack::<128, 15>::new(params(), 4e-4) {
         Err(TrackError::StepTooLarge { ratio, .. }) => assert!(ratio >= 1.0, "{ratio}"),
         other => panic!(
             "expected StepTooLarge, got {:?}",
             other.map(|t| t.explicit_ratio())
         ),
     }
-    let t = ModalTrack::<128, 15>::new(params()).unwrap();
+    let t = ModalTrack::<128, 15>::new(params(), H).unwrap();
     assert!(t.explicit_ratio() < 1.0);
 }
 
@@ -217,22 +214,11 @@ fn just_below_the_stability_limit_free_vibration_stays_bounded() {
         ..params()
     };
     let ratio_at = |h: f64| {
-        crate::track::newmark::support_ratio(
-            &TrackParams {
-                time_step_s: h,
-                ..base
-            },
-            128,
-            16,
-        )
+        crate::track::newmark::support_ratio(&base, h, 128, 16)
     };
     // Undamped, ρ_e ∝ h²: scale to 0.97.
     let h = 1e-4 * libm::sqrt(0.97 / ratio_at(1e-4));
-    let p = TrackParams {
-        time_step_s: h,
-        ..base
-    };
-    let mut t = ModalTrack::<128, 15>::new(p).unwrap();
+    let mut t = ModalTrack::<128, 15>::new(base, h).unwrap();
     assert!((t.explicit_ratio() - 0.97).abs() < 1e-9);
     free_vibration(&mut t);
     t.solve();
@@ -256,7 +242,7 @@ proptest! {
 
     #[test]
     fn stiffness_and_damping_products_are_symmetric(ux in unit_entries(), uy in unit_entries()) {
-        let t = Small::new(params()).unwrap();
+        let t = Small::new(params(), H).unwrap();
         let (x, y) = (modal_from::<32>(&ux), modal_from::<32>(&uy));
         let (mut kx, mut ky) = (ModalVector::ZERO, ModalVector::ZERO);
         // NOTE: yᵀKx and xᵀKy may cancel far below their terms, so the rounding bound is
@@ -282,7 +268,7 @@ proptest! {
     #[test]
     fn support_product_equals_the_sum_over_sleepers_of_local_springs(u in unit_entries()) {
         // xᵀK_s x = Σⱼ k_v w(xⱼ)² + k_l (v − e θx)(xⱼ)² + k_r θx(xⱼ)², evaluated with libm::sin.
-        let t = Small::new(params()).unwrap();
+        let t = Small::new(params(), H).unwrap();
         let x = modal_from::<32>(&u);
         let mut kx = ModalVector::ZERO;
         t.apply_support_stiffness(&x, &mut kx);
@@ -315,7 +301,7 @@ proptest! {
 /// The step's support forces (ΦᵀΦ in closed form, `aliasing.rs`) against the plain
 /// per-sleeper products of `matrices.rs`.
 fn step_support_forces_match_the_products<const M: usize, const S: usize>(q: &[f64], v: &[f64]) {
-    let mut t = ModalTrack::<M, S>::new(params()).unwrap();
+    let mut t = ModalTrack::<M, S>::new(params(), H).unwrap();
     t.state_mut().displacement = modal_from::<M>(q);
     t.state_mut().velocity = modal_from::<M>(v);
     t.support_forces();
@@ -394,7 +380,7 @@ fn settling() -> TrackParams {
 
 #[test]
 fn a_constant_load_settles_to_the_static_equilibrium() {
-    let mut t = Small::new(settling()).unwrap();
+    let mut t = Small::new(settling(), H).unwrap();
     let x = 5.5;
     let loads = [PointLoad {
         rail: Side::Left,
@@ -436,7 +422,7 @@ fn a_constant_load_settles_to_the_static_equilibrium() {
 
 #[test]
 fn a_lateral_head_force_twists_the_rail_towards_the_force() {
-    let mut t = Small::new(settling()).unwrap();
+    let mut t = Small::new(settling(), H).unwrap();
     let x = 5.5;
     let loads = [PointLoad {
         rail: Side::Right,
@@ -458,8 +444,8 @@ fn a_lateral_head_force_twists_the_rail_towards_the_force() {
 
 #[test]
 fn deflection_at_midspan_exceeds_that_above_a_sleeper() {
-    let mut mid = Small::new(settling()).unwrap();
-    let mut sl = Small::new(settling()).unwrap();
+    let mut mid = Small::new(settling(), H).unwrap();
+    let mut sl = Small::new(settling(), H).unwrap();
     let load = RailLoad::vertical(100e3);
     let (xm, xs) = (7.5 * 0.685, 8.0 * 0.685);
     settle(
@@ -501,7 +487,7 @@ fn without_damping_the_newmark_invariant_is_conserved_to_rounding() {
         rail: RailSection::AS60.undamped(),
         ..params()
     };
-    let mut t = Small::new(p).unwrap();
+    let mut t = Small::new(p, H).unwrap();
     free_vibration(&mut t);
     // E* holds from the first step on (the first acceleration came from M, not M*).
     t.solve();
@@ -527,7 +513,7 @@ fn without_damping_the_newmark_invariant_is_conserved_to_rounding() {
 
 #[test]
 fn with_damping_energy_decays_monotonically() {
-    let mut t = Small::new(params()).unwrap();
+    let mut t = Small::new(params(), H).unwrap();
     free_vibration(&mut t);
     t.solve();
     let e0 = t.energy().newmark_j;
@@ -551,7 +537,7 @@ fn with_damping_energy_decays_monotonically() {
 
 #[test]
 fn positions_outside_the_window_are_reported_and_change_nothing() {
-    let mut t = Small::new(params()).unwrap();
+    let mut t = Small::new(params(), H).unwrap();
     let before = *t.state();
     let bad = [
         PointLoad {
@@ -588,7 +574,7 @@ proptest! {
         v in unit_entries(),
         at in 0.0..1.0_f64,
     ) {
-        let mut t = Small::new(params()).unwrap();
+        let mut t = Small::new(params(), H).unwrap();
         let x = modal_from::<32>(&q);
         t.state_mut().displacement = x;
         t.state_mut().velocity = modal_from::<32>(&v);
@@ -619,7 +605,7 @@ proptest! {
 #[test]
 fn identical_runs_give_identical_bits() {
     let run = || {
-        let mut t = Small::new(params()).unwrap();
+        let mut t = Small::new(params(), H).unwrap();
         for i in 0..500 {
             let x = 4.0 + 13.9 * 1e-4 * i as f64;
             let l = [PointLoad {
@@ -642,9 +628,9 @@ fn identical_runs_give_identical_bits() {
 
 #[test]
 fn a_jump_preserves_the_rail_deflection_at_the_contact() {
-    let mut t = ModalTrack::<64, 15>::new(params()).unwrap();
+    let mut t = ModalTrack::<64, 15>::new(params(), H).unwrap();
     let speed = 13.9; // m/s, 50 km/h
-    let h = t.params().time_step_s;
+    let h = t.time_step_s();
     let mut x = 4.0;
     let load = RailLoad {
         lateral_n: 20e3,
@@ -684,8 +670,8 @@ fn a_jump_preserves_the_rail_deflection_at_the_contact() {
 
 #[test]
 fn shared_shapes_give_the_same_motion_and_loads() {
-    let mut a = Small::new(params()).unwrap();
-    let mut b = Small::new(params()).unwrap();
+    let mut a = Small::new(params(), H).unwrap();
+    let mut b = Small::new(params(), H).unwrap();
     a.state_mut().displacement = smooth::<32>(5.0);
     b.state_mut().displacement = smooth::<32>(5.0);
     let (x, load) = (

@@ -36,13 +36,16 @@ macro_rules! dispatch {
 fn model_of<const MODES: usize, const SUPPORTS: usize>(
     params: TrackParams,
 ) -> Result<TrackModel, TrackError> {
-    let track = Box::new(ModalTrack::<MODES, SUPPORTS>::new(params)?);
+    let track = Box::new(ModalTrack::<MODES, SUPPORTS>::new(
+        params,
+        ANALYSIS_TIME_STEP_S,
+    )?);
     Ok(TrackModel::from_track(&track))
 }
 
 /// Builds the analysis model for `modes` per field over `bays` sleeper bays.
 ///
-/// `params.time_step_s` is replaced by [`ANALYSIS_TIME_STEP_S`]. Runs on a thread with a
+/// The track is built with the step [`ANALYSIS_TIME_STEP_S`]. Runs on a thread with a
 /// large stack, because the largest tracks (1.5 MiB inline) are built by value.
 ///
 /// # Errors
@@ -65,10 +68,6 @@ pub fn build_model(
              {SUPPORTED_BAYS:?} not above the mode count"
         )));
     }
-    let params = TrackParams {
-        time_step_s: ANALYSIS_TIME_STEP_S,
-        ..params
-    };
     let built = std::thread::Builder::new()
         .name("track-model".into())
         .stack_size(64 << 20)
