@@ -11,47 +11,19 @@ use railslip_core::track::TrackError;
 use super::{Scenario, ScenarioError, spec};
 use crate::show::num;
 
-/// Keys whose bounds come from other keys: (key, the keys that set its bound).
-const BOUND_BY: [(&str, &[&str]); 5] = [
-    ("transition_m", &["radius_m"]),
-    ("mu_k", &["mu_s"]),
-    ("cant_mm", &["model.curve.cant_base_m"]),
-    (
-        "lead_in_m",
-        &[
-            "model.start_m",
-            "load",
-            "model.wagon.geometry.bogie_half_distance_m",
-            "model.wagon.geometry.half_wheelbase_m",
-        ],
-    ),
-    ("track window", WINDOW_KEYS),
-];
-
-/// What sets the room in the track window the wagon needs.
-const WINDOW_KEYS: &[&str] = &[
-    "model.track.window.jump_bays",
-    "model.track.sleeper_spacing_m",
-    "model.track.window.lead_margin_m",
-    "load",
-    "model.wagon.geometry.bogie_half_distance_m",
-    "model.wagon.geometry.half_wheelbase_m",
-];
-
-/// An error about `key`, at the key the user wrote: `key` itself when written, else the
-/// first written key that sets its bound ([`BOUND_BY`]), else `key` without a line.
+/// An error about `key` (a scenario key, a `model.<path>` or [`spec::TRACK_WINDOW`]), at
+/// the key the user wrote: `key` itself when written, else the first written key that sets
+/// its bound ([`spec::bound_by`]), else `key` without a line (the whole scenario for the
+/// track window).
 pub fn blame(s: &Scenario, key: &str, message: String) -> ScenarioError {
     if s.wrote(key) {
         return s.error_at(key, message);
     }
-    let by = BOUND_BY
-        .iter()
-        .find(|(k, _)| *k == key)
-        .and_then(|(_, deps)| deps.iter().find(|d| s.wrote(d)));
-    match by {
-        Some(dep) if key == "track window" => s.error_at(dep, message),
+    let window = key == spec::TRACK_WINDOW;
+    match spec::bound_by(key).iter().find(|d| s.wrote(d)) {
+        Some(dep) if window => s.error_at(dep, message),
         Some(dep) => s.error_at(dep, format!("puts `{key}` out of range: {message}")),
-        None if key == "track window" => ScenarioError::whole(&s.origin, message),
+        None if window => ScenarioError::whole(&s.origin, message),
         None => s.error_at(key, message),
     }
 }
@@ -142,6 +114,21 @@ mod tests {
         assert!(e.contains("transition_m") && e.contains("3.142"), "{e}");
         let e = refused("mu_s = 0.1\n");
         assert!(e.starts_with("t.toml:1: key `mu_s`"), "{e}");
+    }
+
+    #[test]
+    fn every_key_that_sets_a_bound_is_a_key_or_a_model_leaf() {
+        let leaves = super::super::model::leaves(&railslip_core::sim::SimParams::paper_240m());
+        let deps = spec::KEYS
+            .iter()
+            .flat_map(|k| k.bound_by)
+            .chain(spec::TRACK_WINDOW_BOUND_BY);
+        for dep in deps {
+            let leaf = dep
+                .strip_prefix("model.")
+                .is_some_and(|p| leaves.iter().any(|(l, _)| l == p));
+            assert!(spec::key(dep).is_some() || leaf, "{dep}");
+        }
     }
 
     #[test]

@@ -438,7 +438,7 @@ impl Scenario {
                 required_m,
             } => checks::blame(
                 self,
-                "track window",
+                spec::TRACK_WINDOW,
                 format!(
                     "the track window of {} m is shorter than the {} m the wagon's contacts \
                      and margins need",

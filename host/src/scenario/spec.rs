@@ -194,12 +194,14 @@ pub enum Kind {
     Text(&'static [&'static str]),
 }
 
-/// One scenario key: name, type, unit, meaning, and the model parameters it sets.
+/// One scenario key: name, type, unit, meaning, the model parameters it sets and the keys
+/// that set its bound.
 ///
 /// This table is the one list of the scenario keys: parsing looks keys up in it,
 /// `railslip scenarios --keys` lists it, `[model]` refuses the paths it sets (`model.rs`),
-/// and an error the core reports about one of those parameters names the key
-/// (`checks::key_for`).
+/// an error the core reports about one of those parameters names the key
+/// (`checks::key_for`), and an error about a value out of a bound other keys set names the
+/// key that was written (`checks::blame`).
 #[derive(Debug, Clone, Copy)]
 pub struct Key {
     /// The key as written in TOML.
@@ -215,6 +217,10 @@ pub struct Key {
     pub sets: &'static [&'static str],
     /// The names the core gives those parameters in its errors (`ParamError::name`).
     pub core: &'static [&'static str],
+    /// The keys (scenario keys, or `[model]` paths as `model.<path>`) whose values set this
+    /// key's bound, in the order an error names them: the transition's limit π·R comes
+    /// from `radius_m`, μk's from `mu_s`. Empty when the bound is the key's own range.
+    pub bound_by: &'static [&'static str],
     /// Sets the key's field of a [`Spec`] to a value ([`check`]ed before).
     pub set: fn(&mut Spec, &Value),
     /// The key's value in a [`Spec`] as TOML source text; empty when unset.
@@ -238,6 +244,7 @@ const fn num(
         doc,
         sets: &[],
         core: &[],
+        bound_by: &[],
         set,
         show,
     }
@@ -251,6 +258,7 @@ const fn text(name: &'static str, kind: Kind, doc: &'static str, (set, show): Fi
         doc,
         sets: &[],
         core: &[],
+        bound_by: &[],
         set,
         show,
     }
@@ -261,7 +269,28 @@ impl Key {
     const fn setting(self, sets: &'static [&'static str], core: &'static [&'static str]) -> Self {
         Self { sets, core, ..self }
     }
+
+    /// This key, with its bound set by the keys `bound_by`.
+    const fn bounded_by(self, bound_by: &'static [&'static str]) -> Self {
+        Self { bound_by, ..self }
+    }
 }
+
+/// The room in the track window the wagon needs: not a key, but a bound that the keys of
+/// [`TRACK_WINDOW_BOUND_BY`] set, which an error names when the wagon does not fit
+/// (`checks::blame`).
+pub const TRACK_WINDOW: &str = "track window";
+
+/// What sets the room in the [`TRACK_WINDOW`]: the window's jump, spacing and margin, and the
+/// wagon's reach.
+pub const TRACK_WINDOW_BOUND_BY: &[&str] = &[
+    "model.track.window.jump_bays",
+    "model.track.sleeper_spacing_m",
+    "model.track.window.lead_margin_m",
+    "load",
+    "model.wagon.geometry.bogie_half_distance_m",
+    "model.wagon.geometry.half_wheelbase_m",
+];
 
 /// A number's value ([`check`]ed to be one).
 fn number(v: &Value) -> f64 {
@@ -307,7 +336,8 @@ pub const KEYS: [Key; 19] = [
         "cant on the arc, mm, in [0, 200]",
         (|s, v| s.cant_mm = number(v), |s| format_float(s.cant_mm)),
     )
-    .setting(&["curve.cant_m"], &["alignment.cant_m"]),
+    .setting(&["curve.cant_m"], &["alignment.cant_m"])
+    .bounded_by(&["model.curve.cant_base_m"]),
     num(
         "lead_in_m",
         (0.0, false, 1e4),
@@ -318,7 +348,13 @@ pub const KEYS: [Key; 19] = [
             |s| format_float(s.lead_in_m),
         ),
     )
-    .setting(&["curve.lead_in_m"], &["alignment.lead_in_m"]),
+    .setting(&["curve.lead_in_m"], &["alignment.lead_in_m"])
+    .bounded_by(&[
+        "model.start_m",
+        "load",
+        "model.wagon.geometry.bogie_half_distance_m",
+        "model.wagon.geometry.half_wheelbase_m",
+    ]),
     num(
         "transition_m",
         (0.0, false, 1e4),
@@ -329,7 +365,8 @@ pub const KEYS: [Key; 19] = [
             |s| format_float(s.transition_m),
         ),
     )
-    .setting(&["curve.transition_m"], &["alignment.transition_m"]),
+    .setting(&["curve.transition_m"], &["alignment.transition_m"])
+    .bounded_by(&["radius_m"]),
     num(
         "arc_m",
         (0.0, false, 1e4),
@@ -386,7 +423,8 @@ pub const KEYS: [Key; 19] = [
         "kinetic friction coefficient, in (0, mu_s]",
         (|s, v| s.mu_k = number(v), |s| format_float(s.mu_k)),
     )
-    .setting(&["friction"], &["friction.mu_kinetic"]),
+    .setting(&["friction"], &["friction.mu_kinetic"])
+    .bounded_by(&["mu_s"]),
     text(
         "saturation",
         Kind::Text(&["wheel", "point"]),
@@ -522,6 +560,15 @@ pub fn by_core_name(name: &str) -> Option<&'static Key> {
 /// The key named `name`.
 pub fn key(name: &str) -> Option<&'static Key> {
     KEYS.iter().find(|k| k.name == name)
+}
+
+/// The keys that set the bound of `name`: a key's [`Key::bound_by`], the
+/// [`TRACK_WINDOW_BOUND_BY`] of the [`TRACK_WINDOW`], none for anything else.
+pub fn bound_by(name: &str) -> &'static [&'static str] {
+    if name == TRACK_WINDOW {
+        return TRACK_WINDOW_BOUND_BY;
+    }
+    key(name).map_or(&[], |k| k.bound_by)
 }
 
 /// A parsed key value.
