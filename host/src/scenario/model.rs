@@ -5,6 +5,14 @@
 //! units (`_kg`, `_n_per_m`, `_rad`). Paths the scenario's own keys set (the curve, friction,
 //! speed and step: [`spec::KEYS`]) are refused here, with the key to use instead, so that
 //! each quantity has one name.
+//!
+//! NOTE: the overrides are applied to a serde tree of [`SimParams`], not by typed setters.
+//! Setters would need a hand-kept path table of every leaf (over 80, in nested structs and
+//! the externally tagged friction enum) that the serde field names already are, and the
+//! refusals read the tree: the near keys of an unknown one are its siblings, an integer
+//! leaf refuses a fraction because its value is an integer, and a bad enum variant is
+//! refused with serde's message; `leaves` and `diff` print the tree's values as they are.
+//! The same errors from setters would need the tree's shape and serde's messages anyway.
 
 use railslip_core::sim::SimParams;
 
