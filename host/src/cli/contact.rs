@@ -39,6 +39,9 @@ pub(super) fn run(cmd: ContactCommand, json: bool) -> Result<(), HostError> {
 /// Arguments of `railslip contact hertz`.
 #[derive(Debug, Clone, Args)]
 #[command(allow_negative_numbers = true)]
+// NOTE: the field docs are the `--help` text, which clap prints verbatim, so their unit
+// brackets ([N], [m]) stay unescaped; rustdoc would read them as links.
+#[allow(rustdoc::broken_intra_doc_links)]
 pub struct HertzArgs {
     /// Normal load N [N].
     #[arg(long = "load", value_name = "N")]
@@ -64,15 +67,15 @@ pub struct HertzArgs {
 /// The result of `railslip contact hertz`.
 #[derive(Debug, Clone, Serialize)]
 pub struct HertzReport {
-    /// Semi-axis in the rolling direction [m].
+    /// Semi-axis in the rolling direction \[m\].
     pub a_m: f64,
-    /// Lateral semi-axis [m].
+    /// Lateral semi-axis \[m\].
     pub b_m: f64,
-    /// Maximum contact pressure [Pa].
+    /// Maximum contact pressure \[Pa\].
     pub p0_pa: f64,
-    /// Approach (mutual approach of distant points) δ(N) [m].
+    /// Approach (mutual approach of distant points) δ(N) \[m\].
     pub approach_m: f64,
-    /// Linearised contact stiffness dN/dδ at the load [N/m].
+    /// Linearised contact stiffness dN/dδ at the load \[N/m\].
     pub stiffness_n_per_m: f64,
 }
 
@@ -120,6 +123,9 @@ impl Report for HertzReport {
 /// Arguments of `railslip contact kalker`.
 #[derive(Debug, Clone, Args)]
 #[command(allow_negative_numbers = true)]
+// NOTE: the field docs are the `--help` text, which clap prints verbatim, so their unit
+// brackets ([N], [m]) stay unescaped; rustdoc would read them as links.
+#[allow(rustdoc::broken_intra_doc_links)]
 pub struct KalkerArgs {
     /// Ellipse semi-axis ratio a/b (a in the rolling direction) [-].
     #[arg(long = "a-over-b", value_name = "G")]
@@ -132,13 +138,13 @@ pub struct KalkerArgs {
 /// The result of `railslip contact kalker`: dimensionless creep coefficients.
 #[derive(Debug, Clone, Serialize)]
 pub struct KalkerReport {
-    /// Longitudinal coefficient C11 [-].
+    /// Longitudinal coefficient C11 \[-\].
     pub c11: f64,
-    /// Lateral coefficient C22 [-].
+    /// Lateral coefficient C22 \[-\].
     pub c22: f64,
-    /// Lateral–spin coupling coefficient C23 [-].
+    /// Lateral–spin coupling coefficient C23 \[-\].
     pub c23: f64,
-    /// Spin coefficient C33 [-].
+    /// Spin coefficient C33 \[-\].
     pub c33: f64,
 }
 
@@ -169,6 +175,9 @@ impl Report for KalkerReport {
 /// Arguments of `railslip contact creep`.
 #[derive(Debug, Clone, Args)]
 #[command(allow_negative_numbers = true)]
+// NOTE: the field docs are the `--help` text, which clap prints verbatim, so their unit
+// brackets ([N], [m]) stay unescaped; rustdoc would read them as links.
+#[allow(rustdoc::broken_intra_doc_links)]
 pub struct CreepArgs {
     /// Normal load N [N].
     #[arg(long = "load", value_name = "N")]
@@ -202,15 +211,15 @@ pub struct CreepArgs {
 /// The result of `railslip contact creep`.
 #[derive(Debug, Clone, Serialize)]
 pub struct CreepReport {
-    /// Longitudinal creep force after saturation [N].
+    /// Longitudinal creep force after saturation \[N\].
     pub fx_n: f64,
-    /// Lateral creep force after saturation [N].
+    /// Lateral creep force after saturation \[N\].
     pub fy_n: f64,
-    /// Spin moment after saturation [N m].
+    /// Spin moment after saturation \[N m\].
     pub mz_nm: f64,
-    /// Longitudinal force of Kalker's linear theory [N].
+    /// Longitudinal force of Kalker's linear theory \[N\].
     pub linear_fx_n: f64,
-    /// Lateral force of Kalker's linear theory [N].
+    /// Lateral force of Kalker's linear theory \[N\].
     pub linear_fy_n: f64,
     /// Whether the force has reached μN (Johnson–Vermeulen u ≥ 3).
     pub saturated: bool,

@@ -39,6 +39,9 @@ use crate::contact_table::{BuiltTable, Profile, TableOptions, Wheelset, build_pe
 /// Arguments of `railslip contact table`.
 #[derive(Debug, Args)]
 #[command(allow_negative_numbers = true)]
+// NOTE: the field docs are the `--help` text, which clap prints verbatim, so their unit
+// brackets ([N], [m]) stay unescaped; rustdoc would read them as links.
+#[allow(rustdoc::broken_intra_doc_links)]
 pub struct TableArgs {
     /// Wheel profile: `new` (worn shape), `cone` (1:20), `worn` (hollow) or `measured-worn`
     /// (CONTACT testbank) for the shipped ones, or a profile file (two columns, y from the

@@ -19,7 +19,7 @@
 //!
 //! SOURCE: the steady-state curving of a rigid two-axle bogie, as in Boocock (1969,
 //! "Steady-state motion of railway vehicles on curved track", J. Mech. Eng. Sci. 11) and
-//! Wickens (2003, "Fundamentals of rail vehicle dynamics", ch. 8) [L]; 5.8–6.4 mm is the
+//! Wickens (2003, "Fundamentals of rail vehicle dynamics", ch. 8) \[L\]; 5.8–6.4 mm is the
 //! acceptance range on R 240 m for a coned tread. Linear creep, small angles, no cant
 //! deficiency force, no flange contact: a three-piece bogie that warps needs more.
 //!

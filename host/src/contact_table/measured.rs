@@ -39,7 +39,7 @@
 //! side. That drops the overhang under a worn gauge corner (never touched from above),
 //! repeated y on vertical faces and jitter that steps backwards. It moves no point but the
 //! two ends, which get a lateral run of at least [`END_FACE_RUN_MM`] and a batter of at
-//! least 1:[`END_FACE_STEEPEST`] (see [`open_end_faces`]), so that a vertical end face
+//! least 1:[`END_FACE_STEEPEST`] (see `open_end_faces`), so that a vertical end face
 //! stays a face for the 0.1 mm sampling and the rail's inclination.
 
 use super::ProfileError;

@@ -1,6 +1,6 @@
 //! Wheel and rail profiles, and the contact-geometry tables built from them for core.
 //!
-//! The pipeline, in the order [`build`] runs it:
+//! The pipeline, in the order [`build()`] runs it:
 //!
 //! 1. [`profile`]: read a profile file strictly, interpolate it with a monotone cubic and
 //!    sample it every 0.1 mm;
@@ -19,7 +19,7 @@
 //!
 //! Each rail may have its own profile ([`build_per_rail`]): the two wheel–rail placements
 //! are built separately, and the rigid pose couples them. With one profile for both rails
-//! ([`build`]) the table is mirror-symmetric to the bit.
+//! ([`build()`]) the table is mirror-symmetric to the bit.
 //!
 //! # Profile file format
 //!

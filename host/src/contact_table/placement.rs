@@ -16,7 +16,7 @@ pub const DEFAULT_GAUGE_M: f64 = 1.065;
 /// Gauge minus back-to-back spacing, m: 76 mm, i.e. 38 mm from each flange back to its
 /// rail's gauge face with the wheelset centred.
 ///
-/// SOURCE: [L] 1067 mm-gauge wheelsets are commonly set to a 991 mm back-to-back
+/// SOURCE: \[L\] 1067 mm-gauge wheelsets are commonly set to a 991 mm back-to-back
 /// (1067 − 991 = 76 mm); railslip keeps the difference when the gauge changes.
 pub const GAUGE_MINUS_BACK_TO_BACK_M: f64 = 0.076;
 /// Nominal rolling radius, m: the QR 18 bogie wheel, Ø 851 mm (docs/parameters.md §1.2).
@@ -24,7 +24,7 @@ pub const DEFAULT_WHEEL_RADIUS_M: f64 = 0.425;
 /// Rail inclination (tangent of the cant of the rail in the sleeper towards the track
 /// centre): 1:20.
 ///
-/// SOURCE: [L] Australian concrete-sleeper track is laid with 1:20 rail inclination, and
+/// SOURCE: \[L\] Australian concrete-sleeper track is laid with 1:20 rail inclination, and
 /// it is what a 1:20 coned wheel is designed for.
 pub const DEFAULT_RAIL_INCLINATION: f64 = 0.05;
 /// Depth below the top of rail at which the gauge is measured, m: 14 mm.

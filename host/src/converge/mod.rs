@@ -12,7 +12,7 @@
 //! the same modes at half the step, and (2M, h, 2B), twice the window with the same modes
 //! per bay (at h/2 where 2M needs it), where the grid holds them. A resolution is **converged**
 //! when it has a step refinement and a spatial one (modes or window), and every quantity of
-//! every wheel agrees with each of its refinements within [`Tolerances`]. A resolution at
+//! every wheel agrees with each of its refinements within the tolerances (below). A resolution at
 //! the top of the grid in modes or step is never converged: nothing checked it there. The
 //! **recommended** resolution is the converged one of least cost, cost ∝ M/h (the step is
 //! linear in the modes, and the steps per run are 1/h; the window adds sleepers, whose

@@ -9,7 +9,7 @@
 //!    with Kalker's linear creep forces unsaturated — the stick phase of the cycle, in which
 //!    one step is a smooth function of the state.
 //! 3. Form the Jacobian of one step by central differences of `step()` on clones
-//!    ([`linearise`]), in the predicted coordinates, which drops the Newmark acceleration
+//!    ([`linearise()`]), in the predicted coordinates, which drops the Newmark acceleration
 //!    states' eigenvalues (exactly zero) without filtering.
 //! 4. Eigenvalues μ and eigenvectors of the Jacobian ([`eigen`]); λ = ln(μ)/h gives the
 //!    frequency Im λ/2π and the damping ratio −Re λ/|λ|.
@@ -223,7 +223,7 @@ pub fn hold<const M: usize, const S: usize>(sim: &mut Simulation<M, S>, regime: 
 ///
 /// # Errors
 ///
-/// A divergence, or a window that jumps [`MAX_JUMP_DODGES`] steps running.
+/// A divergence, or a window that jumps `MAX_JUMP_DODGES` steps running.
 pub fn dodge_window_jump<const M: usize, const S: usize>(
     sim: &mut Simulation<M, S>,
     regime: ContactRegime,
