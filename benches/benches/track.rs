@@ -72,7 +72,9 @@ trait Measure {
 
 impl<const MODES: usize, const SUPPORTS: usize> Case<MODES, SUPPORTS> {
     fn new() -> Self {
-        let track = Box::new(ModalTrack::<MODES, SUPPORTS>::new(TrackParams::default(), STEP_S).expect("valid size"));
+        let track = Box::new(
+            ModalTrack::<MODES, SUPPORTS>::new(TrackParams::default(), STEP_S).expect("valid size"),
+        );
         // The leading contact starts just behind the set point, so the run includes jumps.
         let lead_m = track.window_length_m() - track.params().window.lead_margin_m - 2.0;
         let mut case = Self {

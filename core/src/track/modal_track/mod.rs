@@ -17,8 +17,8 @@ use super::projection::Projection;
 use super::state::{Field, ModalVector, RailContactPoint, RailLoad, RailPoint, TrackState};
 use super::support::SupportEquivalent;
 use super::timoshenko::{BendingMode, Plane, TorsionMode};
-use crate::{ParamError, Side};
 use crate::numerics::newmark::{BETA, GAMMA};
+use crate::{ParamError, Side};
 
 const LAT: usize = Field::Lateral.index();
 const VERT: usize = Field::Vertical.index();

@@ -155,10 +155,13 @@ fn non_positive_physical_parameters_are_rejected_with_their_name() {
 #[test]
 fn jump_rules_that_lose_the_contact_are_rejected() {
     let with = |window: WindowParams| TrackParams { window, ..params() };
-    let e = Small::new(with(WindowParams {
-        jump_bays: 0,
-        ..WindowParams::DEFAULT
-    }), H)
+    let e = Small::new(
+        with(WindowParams {
+            jump_bays: 0,
+            ..WindowParams::DEFAULT
+        }),
+        H,
+    )
     .unwrap_err();
     assert_eq!(
         e,
@@ -167,10 +170,13 @@ fn jump_rules_that_lose_the_contact_are_rejected() {
             bays: 16
         }
     );
-    let e = Small::new(with(WindowParams {
-        jump_bays: 16,
-        ..WindowParams::DEFAULT
-    }), H)
+    let e = Small::new(
+        with(WindowParams {
+            jump_bays: 16,
+            ..WindowParams::DEFAULT
+        }),
+        H,
+    )
     .unwrap_err();
     assert_eq!(
         e,
@@ -179,10 +185,13 @@ fn jump_rules_that_lose_the_contact_are_rejected() {
             bays: 16
         }
     );
-    let e = Small::new(with(WindowParams {
-        lead_margin_m: 9.0,
-        ..WindowParams::DEFAULT
-    }), H)
+    let e = Small::new(
+        with(WindowParams {
+            lead_margin_m: 9.0,
+            ..WindowParams::DEFAULT
+        }),
+        H,
+    )
     .unwrap_err();
     assert!(
         matches!(e, TrackError::LeadMargin { max_m, .. } if (max_m - 12.0 * 0.685).abs() < 1e-12)
@@ -213,9 +222,7 @@ fn just_below_the_stability_limit_free_vibration_stays_bounded() {
         support: SupportLayer::DEFAULT.undamped(),
         ..params()
     };
-    let ratio_at = |h: f64| {
-        crate::track::newmark::support_ratio(&base, h, 128, 16)
-    };
+    let ratio_at = |h: f64| crate::track::newmark::support_ratio(&base, h, 128, 16);
     // Undamped, ρ_e ∝ h²: scale to 0.97.
     let h = 1e-4 * libm::sqrt(0.97 / ratio_at(1e-4));
     let mut t = ModalTrack::<128, 15>::new(base, h).unwrap();
