@@ -5,7 +5,10 @@
 
 use railslip_core::ParamError;
 use railslip_core::sim::StepError;
+use railslip_core::track::TrackError;
+use railslip_core::wagon::statics::StaticsError;
 
+use crate::analysis::track::TrackModelError;
 use crate::contact_table::ProfileError;
 use crate::hil::HilError;
 use crate::io::WriteError;
@@ -36,7 +39,7 @@ pub enum HostError {
     SnapshotFile(#[from] SnapshotFileError),
     /// A figure could not be drawn (its series do not fit together, or plotters failed).
     #[error("{0}")]
-    Plot(#[from] PlotError),
+    Plot(PlotError),
     /// A step of the simulation diverged in the middle of a run.
     #[error("scenario {scenario}: the simulation stopped: {source}{context}")]
     Simulation {
@@ -72,6 +75,39 @@ pub enum HostError {
     /// An output could not be written.
     #[error(transparent)]
     Write(#[from] WriteError),
+}
+
+impl From<StaticsError> for HostError {
+    /// A failed static solve of the wagon: a bad parameter as [`HostError::Param`], anything
+    /// else as a [`HostError::Usage`] naming what failed.
+    fn from(e: StaticsError) -> Self {
+        match e {
+            StaticsError::Param(p) => Self::Param(p),
+            other => Self::Usage(other.to_string()),
+        }
+    }
+}
+
+impl From<TrackModelError> for HostError {
+    /// A track model that could not be built: a bad parameter as [`HostError::Param`],
+    /// anything else as a [`HostError::Usage`] naming what failed.
+    fn from(e: TrackModelError) -> Self {
+        match e {
+            TrackModelError::Track(TrackError::Param(p)) => Self::Param(p),
+            other => Self::Usage(other.to_string()),
+        }
+    }
+}
+
+impl From<PlotError> for HostError {
+    /// A figure that could not be written is a [`HostError::Write`], like any output; the
+    /// rest is [`HostError::Plot`].
+    fn from(e: PlotError) -> Self {
+        match e {
+            PlotError::Write(w) => Self::Write(w),
+            other => Self::Plot(other),
+        }
+    }
 }
 
 impl HostError {

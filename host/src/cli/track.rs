@@ -2,8 +2,8 @@
 //! modal track (core::track), analysed by [`crate::analysis::track`].
 
 use clap::{Args, Subcommand, ValueEnum};
-use railslip_core::track::timoshenko::{Plane, pinned_pinned_closed_form_hz};
 use railslip_core::sim::DEFAULT_STEP_S;
+use railslip_core::track::timoshenko::{Plane, pinned_pinned_closed_form_hz};
 use railslip_core::track::{TrackParams, newmark};
 use railslip_core::{ParamError, ValidRange};
 use serde::Serialize;
@@ -122,7 +122,11 @@ pub(super) fn run(cmd: TrackCommand, json: bool) -> Result<(), HostError> {
 }
 
 fn model(size: SizeArgs) -> Result<TrackModel, HostError> {
-    ta::build_model(size.modes, size.window_bays, TrackParams::default())
+    Ok(ta::build_model(
+        size.modes,
+        size.window_bays,
+        TrackParams::default(),
+    )?)
 }
 
 // ----- modes -------------------------------------------------------------------------

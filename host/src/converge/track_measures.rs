@@ -13,8 +13,7 @@
 use railslip_core::track::TrackParams;
 use serde::Serialize;
 
-use crate::HostError;
-use crate::analysis::track::{self as ta, Direction, Position};
+use crate::analysis::track::{self as ta, Direction, Position, TrackModelError};
 
 /// The point load of the deflection difference, N: about the paper wagon's static wheel
 /// load (26.5 t axle).
@@ -38,17 +37,17 @@ pub struct TrackMeasures {
 ///
 /// # Errors
 ///
-/// [`HostError::Usage`] for a size the analysis does not build.
+/// [`TrackModelError::Size`] for a size the analysis does not build.
 pub fn track_measures(
     modes: usize,
     window_bays: usize,
     params: TrackParams,
-) -> Result<TrackMeasures, HostError> {
+) -> Result<TrackMeasures, TrackModelError> {
     let model = ta::build_model(modes, window_bays, params)?;
     let at = |p: Position| {
         let xi = p.window_coordinate_m(&model);
         ta::static_deflection(&model, Direction::Vertical, xi, DEFLECTION_LOAD_N)
-            .ok_or_else(|| HostError::Usage("track stiffness is not positive definite".into()))
+            .ok_or(TrackModelError::NotPositiveDefinite)
     };
     let difference = at(Position::Midspan)? - at(Position::Sleeper)?;
     let natural = ta::natural_modes(&model, Direction::Vertical);

@@ -1,6 +1,8 @@
 //! What can go wrong drawing the figures: series that do not fit together, or a file
 //! that cannot be drawn or written.
 
+use crate::io::WriteError;
+
 /// A figure could not be made.
 #[derive(Debug, thiserror::Error)]
 pub enum PlotError {
@@ -75,4 +77,7 @@ pub enum PlotError {
         /// plotters' message.
         message: String,
     },
+    /// A figure's file or directory could not be written.
+    #[error(transparent)]
+    Write(#[from] WriteError),
 }

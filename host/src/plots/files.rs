@@ -2,7 +2,7 @@
 //!
 //! Both are drawn in memory first (SVG into a string, PNG into an RGB buffer encoded with
 //! the `png` crate), then written in one call each: a drawing failure leaves no file, and
-//! a write failure is reported as [`HostError::Write`] with the path.
+//! a write failure is reported as [`PlotError::Write`] with the path.
 
 use std::path::{Path, PathBuf};
 
@@ -12,16 +12,15 @@ use super::error::PlotError;
 use super::figure::Figure;
 use super::font;
 use super::render::draw;
-use crate::HostError;
+use crate::io::WriteError;
 
 /// Writes `dir/<stem>.svg` and `dir/<stem>.png` and returns their paths, SVG first.
 ///
 /// # Errors
 ///
-/// [`PlotError::Draw`] (as [`HostError::Plot`]) if plotters or the PNG encoder fail,
-/// [`PlotError::Font`] if the shipped font does not load;
-/// [`HostError::Write`] if a file cannot be written.
-pub fn write_figure(dir: &Path, figure: &Figure) -> Result<[PathBuf; 2], HostError> {
+/// [`PlotError::Draw`] if plotters or the PNG encoder fail, [`PlotError::Font`] if the
+/// shipped font does not load, [`PlotError::Write`] if a file cannot be written.
+pub fn write_figure(dir: &Path, figure: &Figure) -> Result<[PathBuf; 2], PlotError> {
     font::ensure_registered()?;
     let svg_path = dir.join(format!("{}.svg", figure.stem));
     let svg = render_svg(figure).map_err(|message| draw_error(&svg_path, message))?;
@@ -73,14 +72,13 @@ fn encode_png(rgb: &[u8], width: u32, height: u32) -> Result<Vec<u8>, png::Encod
     Ok(out)
 }
 
-fn draw_error(path: &Path, message: String) -> HostError {
+fn draw_error(path: &Path, message: String) -> PlotError {
     PlotError::Draw {
         path: path.display().to_string(),
         message,
     }
-    .into()
 }
 
-fn write(path: &Path, bytes: &[u8]) -> Result<(), HostError> {
-    std::fs::write(path, bytes).map_err(|source| HostError::write(path, source))
+fn write(path: &Path, bytes: &[u8]) -> Result<(), PlotError> {
+    std::fs::write(path, bytes).map_err(|source| WriteError::new(path, source).into())
 }

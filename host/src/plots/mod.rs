@@ -36,7 +36,7 @@ pub use self::files::write_figure;
 pub use self::series::{MIN_SAMPLES, Rail, RunSeries, WHEELSETS};
 pub use self::spectra::{SPECTRUM_SPAN_SLEEPER_MULTIPLE, leading_dominant_hz, spectrum_figure};
 
-use crate::HostError;
+use crate::io::WriteError;
 
 /// The three figures of a run, checked: distance, zoom, spectrum.
 ///
@@ -61,11 +61,11 @@ pub fn build_figures(series: &RunSeries) -> Result<Vec<Figure>, PlotError> {
 ///
 /// # Errors
 ///
-/// [`HostError::Plot`] for series that do not fit together or a drawing failure,
-/// [`HostError::Write`] if `dir` or a file cannot be written.
-pub fn write_figures(dir: &Path, series: &RunSeries) -> Result<Vec<PathBuf>, HostError> {
+/// [`PlotError`] for series that do not fit together or a drawing failure,
+/// [`PlotError::Write`] if `dir` or a file cannot be written.
+pub fn write_figures(dir: &Path, series: &RunSeries) -> Result<Vec<PathBuf>, PlotError> {
     let figures = build_figures(series)?;
-    std::fs::create_dir_all(dir).map_err(|source| HostError::write(dir, source))?;
+    std::fs::create_dir_all(dir).map_err(|source| WriteError::new(dir, source))?;
     let mut paths = Vec::with_capacity(2 * figures.len());
     for figure in &figures {
         paths.extend(write_figure(dir, figure)?);

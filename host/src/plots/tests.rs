@@ -353,6 +353,8 @@ fn an_unwritable_directory_is_a_write_error() {
     std::fs::write(&file, b"x").unwrap();
     let run = Synthetic::new();
     let e = write_figures(&file.join("figures"), &run.series()).unwrap_err();
+    assert!(matches!(e, PlotError::Write(_)), "{e}");
+    let e = HostError::from(e);
     assert!(matches!(e, HostError::Write(_)), "{e}");
     assert_eq!(e.exit_code(), 1);
     std::fs::remove_dir_all(&dir).unwrap();

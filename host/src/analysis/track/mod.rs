@@ -19,5 +19,5 @@ pub use self::eigen::{Modes, PinnedPinned, natural_modes, pinned_pinned, torsion
 pub use self::model::{Coefficient, Direction, TrackModel};
 pub use self::receptance::{Position, receptance, static_deflection, static_solution};
 pub use self::sizes::{
-    DEFAULT_BAYS, DEFAULT_MODES, SUPPORTED_BAYS, SUPPORTED_MODES, build_model, track_error,
+    DEFAULT_BAYS, DEFAULT_MODES, SUPPORTED_BAYS, SUPPORTED_MODES, TrackModelError, build_model,
 };

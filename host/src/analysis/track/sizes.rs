@@ -5,7 +5,6 @@
 use railslip_core::track::{ModalTrack, TrackError, TrackParams};
 
 use super::model::TrackModel;
-use crate::HostError;
 
 /// Modes per field the host supports.
 pub const SUPPORTED_MODES: [usize; 6] = [16, 32, 64, 128, 256, 512];
@@ -50,20 +49,20 @@ fn model_of<const MODES: usize, const SUPPORTS: usize>(
 ///
 /// # Errors
 ///
-/// [`HostError::Usage`] for an unsupported size (the message lists the supported ones) or
-/// a configuration core rejects; [`HostError::Param`] for a bad parameter.
+/// [`TrackModelError::Size`] for an unsupported size (the message lists the supported
+/// ones), [`TrackModelError::Track`] for a configuration or parameter core rejects.
 pub fn build_model(
     modes: usize,
     bays: usize,
     params: TrackParams,
-) -> Result<TrackModel, HostError> {
+) -> Result<TrackModel, TrackModelError> {
     if !SUPPORTED_MODES.contains(&modes) {
-        return Err(HostError::Usage(format!(
+        return Err(TrackModelError::Size(format!(
             "--modes {modes} is not supported; use one of {SUPPORTED_MODES:?}"
         )));
     }
     if !SUPPORTED_BAYS.contains(&bays) || bays > modes {
-        return Err(HostError::Usage(format!(
+        return Err(TrackModelError::Size(format!(
             "--window-bays {bays} is not supported with --modes {modes}; use one of \
              {SUPPORTED_BAYS:?} not above the mode count"
         )));
@@ -82,22 +81,31 @@ pub fn build_model(
                 (512, 30), (512, 60),
             )
         })
-        .map_err(|e| HostError::Usage(format!("cannot start the track-model thread: {e}")))?
+        .map_err(|e| TrackModelError::Thread(format!("cannot start the track-model thread: {e}")))?
         .join()
-        .map_err(|_| HostError::Usage("the track-model thread panicked".into()))?;
+        .map_err(|_| TrackModelError::Thread("the track-model thread panicked".into()))?;
     match built {
         Some(Ok(model)) => Ok(model),
-        Some(Err(e)) => Err(track_error(e)),
-        None => Err(HostError::Usage(format!(
+        Some(Err(e)) => Err(e.into()),
+        None => Err(TrackModelError::Size(format!(
             "no track of {modes} modes over {bays} bays is built into this binary"
         ))),
     }
 }
 
-/// Maps a core track error to the host error (a parameter stays a parameter error).
-pub fn track_error(e: TrackError) -> HostError {
-    match e {
-        TrackError::Param(p) => HostError::Param(p),
-        other => HostError::Usage(other.to_string()),
-    }
+/// Why an analysis model could not be built or solved.
+#[derive(Debug, thiserror::Error)]
+pub enum TrackModelError {
+    /// A size the analysis does not build.
+    #[error("{0}")]
+    Size(String),
+    /// The model's thread could not be started, or panicked.
+    #[error("{0}")]
+    Thread(String),
+    /// A configuration or parameter core's track rejects.
+    #[error("{0}")]
+    Track(#[from] TrackError),
+    /// The model's stiffness has no static solution.
+    #[error("track stiffness is not positive definite")]
+    NotPositiveDefinite,
 }

@@ -35,10 +35,9 @@ use railslip_core::wagon::body_loads::mass_diagonal;
 use railslip_core::wagon::dof::{self, WheelId};
 use railslip_core::wagon::element_forces;
 use railslip_core::wagon::frames::FrameOffsets;
-use railslip_core::wagon::statics::{StaticEquilibrium, static_contact, static_equilibrium};
-
-use super::statics_error;
-use crate::HostError;
+use railslip_core::wagon::statics::{
+    StaticEquilibrium, StaticsError, static_contact, static_equilibrium,
+};
 
 /// Central-difference step (m, rad, m/s, rad/s). Far inside every element's linear range
 /// at equilibrium (the smallest, a wedge or bowl point's pre-sliding range, is 0.15 mm) and
@@ -90,9 +89,9 @@ pub struct LinearWagon {
 ///
 /// # Errors
 ///
-/// As [`static_equilibrium`], mapped by [`statics_error`].
-pub fn linearise(p: &WagonParams, wedges: WedgeLinearisation) -> Result<LinearWagon, HostError> {
-    let eq = static_equilibrium(p).map_err(statics_error)?;
+/// As [`static_equilibrium`]; a bad contact parameter as [`StaticsError::Param`].
+pub fn linearise(p: &WagonParams, wedges: WedgeLinearisation) -> Result<LinearWagon, StaticsError> {
+    let eq = static_equilibrium(p)?;
     let mut lp = *p;
     if wedges == WedgeLinearisation::Slide {
         lp.wedge.mu = 0.0;

@@ -18,16 +18,3 @@ pub mod statics;
 pub use self::linear::{LinearWagon, WedgeLinearisation, linearise};
 pub use self::modes::{MODE_NAMES, ModeSet, WagonMode, wagon_modes};
 pub use self::statics::{StaticsSummary, wagon_statics};
-
-use railslip_core::wagon::statics::StaticsError;
-
-use crate::HostError;
-
-/// The host error for a failed static solve: a bad parameter as [`HostError::Param`],
-/// anything else as a [`HostError::Usage`] naming what failed.
-pub fn statics_error(e: StaticsError) -> HostError {
-    match e {
-        StaticsError::Param(p) => HostError::Param(p),
-        other => HostError::Usage(other.to_string()),
-    }
-}

@@ -2,10 +2,9 @@
 //! [`static_equilibrium`]), summarised.
 
 use railslip_core::wagon::WagonParams;
-use railslip_core::wagon::statics::{StaticEquilibrium, WHEEL_NAMES, static_equilibrium};
-
-use super::statics_error;
-use crate::HostError;
+use railslip_core::wagon::statics::{
+    StaticEquilibrium, StaticsError, WHEEL_NAMES, static_equilibrium,
+};
 
 /// The static wheel loads and their balance.
 #[derive(Debug, Clone, PartialEq)]
@@ -27,10 +26,10 @@ pub const WHEELS: [&str; 8] = WHEEL_NAMES;
 ///
 /// # Errors
 ///
-/// [`HostError::Param`] for a bad parameter, [`HostError::Usage`] if no equilibrium exists
-/// (a wheel would lift) or the solve fails.
-pub fn wagon_statics(p: &WagonParams) -> Result<StaticsSummary, HostError> {
-    let eq = static_equilibrium(p).map_err(statics_error)?;
+/// [`StaticsError::Param`] for a bad parameter, another [`StaticsError`] if no equilibrium
+/// exists (a wheel would lift) or the solve fails.
+pub fn wagon_statics(p: &WagonParams) -> Result<StaticsSummary, StaticsError> {
+    let eq = static_equilibrium(p)?;
     let loads = eq.wheel_loads_n;
     let mean = loads.iter().sum::<f64>() / loads.len() as f64;
     let max_imbalance = loads
