@@ -596,6 +596,7 @@ macro_rules! unsupported {
     ($($name:ident($($arg:ty),*);)*) => {$(
         #[doc = concat!("`", stringify!($name), "`: not provided; `fmi3Error`.")]
         #[unsafe(no_mangle)]
+        // NOTE: the signatures are FMI 3.0's C functions, some of eight parameters.
         #[allow(clippy::too_many_arguments)]
         extern "C" fn $name(instance: Fmi3Instance, $(_: $arg),*) -> i32 {
             call(instance, stringify!($name), |inst| inst.unsupported(stringify!($name)))

@@ -231,7 +231,6 @@ fn f1_leading_only(r: &Results) -> Option<Finding> {
     ))
 }
 
-#[allow(clippy::too_many_arguments)]
 fn finding(
     id: u8,
     scenarios: &str,
