@@ -4,7 +4,8 @@
 //!
 //! Inputs:
 //! - [`scenario`]: scenario files and the built-in paper cases, parsed into core's
-//!   parameters, with file, line and key in every error.
+//!   parameters, with file, line and key in every error; the default resolution and the
+//!   convergence study's recorded verdicts.
 //! - [`contact_table`]: wheel and rail profiles, and the contact-geometry table built from
 //!   them for core (and its on-disk cache).
 //! - [`limits`]: the resource limits on what input may ask for, and reading input files
@@ -19,12 +20,13 @@
 //!   and the summary.
 //! - [`sweep`]: parametric sweeps, resumable, shardable and merged.
 //! - [`converge`]: the convergence study over modes and time steps.
-//! - [`report`]: every paper scenario run, and the Markdown report of the findings.
+//! - [`report`]: every paper scenario run, the paper's findings as checks on their
+//!   summaries, and the Markdown report.
 //! - [`modes`]: the coupled model linearised about a running state, and its modes.
 //!
 //! Analysis:
-//! - [`analysis`]: spectra, stick–slip counting, per-wheel statistics, the paper's
-//!   findings, and the dense linear algebra of the track and the wagon.
+//! - [`analysis`]: spectra, stick–slip counting, per-wheel statistics, and the dense
+//!   linear algebra of the track and the wagon.
 //!
 //! The bus and real time:
 //! - [`hil`]: the plant on a CAN bus, in real time or in lockstep.

@@ -1,5 +1,5 @@
 //! The paper's findings on the built-in scenarios (§3, §4), checked through the same code
-//! as `railslip report` (`railslip::analysis::findings`), so the report and the tests cannot
+//! as `railslip report` (`railslip::report::findings`), so the report and the tests cannot
 //! disagree. A finding railslip reproduces in part is held to that part (it must not fall
 //! to "not"); its full check and those of the findings railslip does not reproduce are
 //! `#[ignore]`d with the reason, as the report states them. Run them all with
@@ -7,7 +7,7 @@
 
 use std::sync::OnceLock;
 
-use railslip::analysis::findings::{Finding, Outcome, Results, evaluate};
+use railslip::report::findings::{Finding, Outcome, Results, evaluate};
 use railslip::report::runs;
 use railslip::run::Summary;
 

@@ -7,14 +7,12 @@
 //!   verdict (stick, stick-slip, sliding) over the arc body;
 //! - [`wheel_stats`]: each wheel's findings accumulated at the full step rate of a run, and
 //!   its summary;
-//! - [`findings`]: the paper's findings as checks on the summaries of its scenarios;
 //! - [`track`]: the modal track in dense linear algebra (natural and pinned-pinned modes,
 //!   receptance, static deflection);
 //! - [`wagon`]: the 78-DOF wagon in dense linear algebra (static wheel loads, linearised
 //!   modes).
 
 pub mod adhesion_count;
-pub mod findings;
 mod spectrum;
 pub mod track;
 pub mod wagon;

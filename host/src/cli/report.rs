@@ -7,8 +7,8 @@ use serde::Serialize;
 
 use super::output::{Report, emit};
 use crate::HostError;
-use crate::analysis::findings::{self, Finding, Results};
 use crate::report;
+use crate::report::findings::{self, Finding, Results};
 
 /// Arguments of `railslip report`.
 #[derive(Debug, Clone, Args)]

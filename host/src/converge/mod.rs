@@ -32,7 +32,6 @@
 //! (`stick`, `stick_slip`, `sliding`) that differs.
 
 pub mod figure;
-pub mod recorded;
 pub mod track_measures;
 
 use serde::Serialize;

@@ -1,14 +1,18 @@
 //! `railslip report --out FILE.md`: every built-in paper scenario run, and the paper's
 //! findings set against railslip's, marked reproduced, partial or not with their criteria
 //! and mechanisms, the frequencies and wavelengths, and the calibrated parameters.
+//!
+//! - [`findings`]: the paper's findings as checks on the summaries of its scenarios;
+//! - [`runs`]: the report's scenario runs.
 
+pub mod findings;
 pub mod runs;
 
 use std::fmt::Write as _;
 
 use railslip_core::wagon::{CALIBRATED_CENTRE_BOWL_MU, CALIBRATED_WEDGE_MU};
 
-use crate::analysis::findings::{Finding, Outcome};
+use self::findings::{Finding, Outcome};
 use crate::run::Summary;
 
 /// The calibrated parameters and why (the values live in core's `WagonParams`).

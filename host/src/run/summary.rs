@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::wheel_stats::WheelSummary;
-pub use crate::converge::recorded::ResolutionSummary;
+pub use crate::scenario::resolution::ResolutionSummary;
 
 /// The summary of one run.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]

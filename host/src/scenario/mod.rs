@@ -26,6 +26,7 @@ pub mod checks;
 pub mod error;
 pub mod friction_table;
 pub mod model;
+pub mod resolution;
 pub mod setting;
 pub mod spec;
 
