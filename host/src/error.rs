@@ -9,7 +9,7 @@ use railslip_core::track::TrackError;
 use railslip_core::wagon::statics::StaticsError;
 
 use crate::analysis::track::TrackModelError;
-use crate::contact_table::ProfileError;
+use crate::contact_table::{ProfileError, TableBuildError};
 use crate::hil::HilError;
 use crate::io::WriteError;
 use crate::io::candump::CanLogError;
@@ -36,7 +36,7 @@ pub enum HostError {
     Usage(String),
     /// A snapshot file that cannot be read or resumed (`railslip run --resume`).
     #[error("{0}")]
-    SnapshotFile(#[from] SnapshotFileError),
+    SnapshotFile(SnapshotFileError),
     /// A figure could not be drawn (its series do not fit together, or plotters failed).
     #[error("{0}")]
     Plot(PlotError),
@@ -95,6 +95,30 @@ impl From<TrackModelError> for HostError {
         match e {
             TrackModelError::Track(TrackError::Param(p)) => Self::Param(p),
             other => Self::Usage(other.to_string()),
+        }
+    }
+}
+
+impl From<TableBuildError> for HostError {
+    /// A contact table that could not be built: a bad option as [`HostError::Param`], a
+    /// profile that does not give the table as [`HostError::Profile`], a wheelset that
+    /// does not fit the gauge as [`HostError::Usage`].
+    fn from(e: TableBuildError) -> Self {
+        match e {
+            TableBuildError::Param(p) => Self::Param(p),
+            TableBuildError::Profile(p) => Self::Profile(p),
+            TableBuildError::Fit(message) => Self::Usage(message),
+        }
+    }
+}
+
+impl From<SnapshotFileError> for HostError {
+    /// A snapshot file that cannot be resumed: its embedded scenario's own error as
+    /// [`HostError::Scenario`], the rest as [`HostError::SnapshotFile`].
+    fn from(e: SnapshotFileError) -> Self {
+        match e {
+            SnapshotFileError::Scenario(s) => Self::Scenario(s),
+            other => Self::SnapshotFile(other),
         }
     }
 }

@@ -406,7 +406,7 @@ fn friction_set_mid_run_acts_from_the_next_step_as_cmd_friction_does() {
     let dir = tmp("friction");
     let fmu = Fmu::build(&dir, "paper-240m", &["--modes", "32"]);
     let mut plant = Scenario::resolve("paper-240m")
-        .and_then(|s| Ok(s.with("modes", "32")?))
+        .and_then(|s| s.with("modes", "32"))
         .expect("scenario")
         .build()
         .expect("plant");

@@ -161,7 +161,7 @@ pub const HIL_MODES: usize = 32;
 fn build_plant(scenario: &str, step_hz: u64, modes: usize) -> Result<Box<dyn Plant>, HostError> {
     let mut s = Scenario::resolve(scenario)?.with("modes", &modes.to_string())?;
     s.params.step_s = 1.0 / step_hz as f64;
-    s.build()
+    Ok(s.build()?)
 }
 
 /// SIGINT and SIGTERM set the returned flag; the loops check it between steps.

@@ -8,11 +8,11 @@ use railslip_core::contact::table::{
     ShiftGrid, TableError, WheelsetPose,
 };
 
+use super::TableBuildError;
 use super::conicity::{self, DEFAULT_AMPLITUDE_M};
 use super::placement::{Placement, Wheelset};
 use super::profile::Profile;
 use super::rigid::{self, Located, Pose};
-use crate::HostError;
 
 /// Depth below the tread contact from which the wheel counts as flange when measuring the
 /// flangeway clearance: 5 mm.
@@ -141,7 +141,7 @@ pub fn build(
     wheel: &Profile,
     rail: &Profile,
     options: &TableOptions,
-) -> Result<BuiltTable, HostError> {
+) -> Result<BuiltTable, TableBuildError> {
     build_per_rail(wheel, rail, rail, options)
 }
 
@@ -152,15 +152,15 @@ pub fn build(
 ///
 /// # Errors
 ///
-/// [`HostError::Param`] for options out of range, [`HostError::Profile`] when the profiles
-/// do not cover the contact or cannot be placed, [`HostError::Usage`] when the wheelset
-/// does not fit the gauge (no flangeway clearance).
+/// [`TableBuildError::Param`] for options out of range, [`TableBuildError::Profile`] when
+/// the profiles do not cover the contact or cannot be placed, [`TableBuildError::Fit`] when
+/// the wheelset does not fit the gauge (no flangeway clearance).
 pub fn build_per_rail(
     wheel: &Profile,
     left_rail: &Profile,
     right_rail: &Profile,
     options: &TableOptions,
-) -> Result<BuiltTable, HostError> {
+) -> Result<BuiltTable, TableBuildError> {
     let wheelset = options.wheelset.validated()?;
     let amplitude = conicity::validated_amplitude(options.conicity_amplitude_m)?;
     let pl = Placement::new(wheel, left_rail, &wheelset)?;
@@ -247,7 +247,7 @@ fn check_fits(
     clearance: Option<f64>,
     wheelset: &Wheelset,
     side: Side,
-) -> Result<(), HostError> {
+) -> Result<(), TableBuildError> {
     // NOTE: a wheelset too wide for the gauge rests on its flange tips; its centred rigid
     // contact is then within CLEARANCE_DEPTH_M of the flange crest in radius.
     let crest = p
@@ -264,7 +264,7 @@ fn check_fits(
                 .rigid()
                 .is_some_and(|c| p.wheel.pchip.eval(c.wheel_y_m).0 > crest.1 - CLEARANCE_DEPTH_M));
     if centred_on_flange || clearance.is_some_and(|c| c <= 0.0) {
-        return Err(HostError::Usage(format!(
+        return Err(TableBuildError::Fit(format!(
             "the wheelset does not fit the gauge: with back-to-back {:.1} mm on gauge {:.1} mm \
              the centred wheelset {} on the {side} rail",
             wheelset.back_to_back_m.unwrap_or_default() * 1e3,

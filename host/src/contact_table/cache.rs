@@ -31,7 +31,6 @@ use railslip_core::contact::table::ContactTable;
 
 use super::TableOptions;
 use super::profile::Profile;
-use crate::HostError;
 
 /// The environment variable naming the cache directory (`off` disables the cache).
 pub const CACHE_DIR_ENV: &str = "RAILSLIP_CACHE_DIR";
@@ -137,10 +136,10 @@ pub fn store(dir: &Path, key: &[u8], table: &ContactTable) -> std::io::Result<()
 /// # Errors
 ///
 /// `build`'s error; the cache's own failures only cost the rebuild.
-pub fn cached(
+pub fn cached<E>(
     key: &[u8],
-    build: impl FnOnce() -> Result<ContactTable, HostError>,
-) -> Result<ContactTable, HostError> {
+    build: impl FnOnce() -> Result<ContactTable, E>,
+) -> Result<ContactTable, E> {
     let Some(dir) = directory() else {
         return build();
     };

@@ -125,5 +125,20 @@ impl fmt::Display for ProfileError {
 
 impl std::error::Error for ProfileError {}
 
+/// Why a contact table could not be built from its profiles ([`build_per_rail`]).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TableBuildError {
+    /// An option out of range (the wheelset's dimensions, the conicity amplitude).
+    #[error("{0}")]
+    Param(#[from] railslip_core::ParamError),
+    /// The profiles do not cover the contact or cannot be placed.
+    #[error("{0}")]
+    Profile(#[from] ProfileError),
+    /// The wheelset does not fit the gauge (no flangeway clearance): what was asked is
+    /// well-formed but unusable.
+    #[error("{0}")]
+    Fit(String),
+}
+
 #[cfg(test)]
 mod tests;

@@ -69,7 +69,7 @@ fn rel_close(a: f64, b: f64, rel: f64) -> bool {
 }
 
 /// `build`, expecting an error.
-fn build_err(wheel: &Profile, rail: &Profile, options: &TableOptions) -> HostError {
+fn build_err(wheel: &Profile, rail: &Profile, options: &TableOptions) -> TableBuildError {
     match build(wheel, rail, options) {
         Ok(t) => panic!(
             "built a table (conicity {}) where an error was expected",
@@ -467,14 +467,23 @@ fn bad_options_are_rejected_with_the_value() {
         gauge_m: f64::NAN,
         ..Wheelset::default()
     });
-    assert!(matches!(e, HostError::Param(_)), "{e}");
+    assert!(matches!(e, TableBuildError::Param(_)), "{e}");
+    assert!(
+        matches!(HostError::from(e.clone()), HostError::Param(_)),
+        "{e}"
+    );
     assert!(e.to_string().contains("table.gauge_m is NaN"), "{e}");
     // Back-to-back so wide that the flanges sit on the rails: 1.060 m on 1.065 m.
     let e = with(Wheelset {
         back_to_back_m: Some(1.060),
         ..Wheelset::default()
     });
-    assert!(matches!(e, HostError::Usage(_)), "{e}");
+    assert!(matches!(e, TableBuildError::Fit(_)), "{e}");
+    // Well-formed but unusable: a usage error on the command line (exit code 2).
+    assert!(
+        matches!(HostError::from(e.clone()), HostError::Usage(_)),
+        "{e}"
+    );
     assert!(e.to_string().contains("does not fit the gauge"), "{e}");
     let e = build_err(
         &wheel,
@@ -504,7 +513,7 @@ fn a_rail_too_narrow_for_the_contact_is_a_profile_error() {
         .collect();
     let rail = Profile::from_points_mm(&pts, "narrow.rail").unwrap();
     let e = build_err(&cone_wheel(), &rail, &TableOptions::default());
-    let HostError::Profile(p) = &e else {
+    let TableBuildError::Profile(p) = &e else {
         panic!("{e}");
     };
     assert_eq!(p.path, "narrow.rail");

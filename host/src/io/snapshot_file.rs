@@ -24,9 +24,8 @@ use railslip_core::sim::snapshot::Crc32;
 
 use super::WriteError;
 use super::atomic_write::write_atomically;
-use crate::HostError;
 use crate::plant::Plant;
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, ScenarioError};
 
 /// The first bytes of every snapshot file.
 pub const FILE_MAGIC: [u8; 8] = *b"RSLPFILE";
@@ -91,6 +90,10 @@ pub enum SnapshotFileError {
         /// Why the core refused it.
         source: SnapshotError,
     },
+    /// The embedded scenario does not parse or build ([`Scenario::parse`],
+    /// [`Scenario::build`]); its own message, which names the file.
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
 }
 
 /// Writes `plant`'s snapshot and `scenario_toml` to `path` (through a temporary file and a
@@ -124,9 +127,10 @@ pub fn load(path: &Path) -> Result<(String, Vec<u8>), SnapshotFileError> {
 ///
 /// # Errors
 ///
-/// Any error of [`load`]; the scenario's own errors ([`Scenario::parse`],
-/// [`Scenario::build`]); [`SnapshotFileError::Core`] when the core refuses the state.
-pub fn resume(path: &Path) -> Result<(Scenario, Box<dyn Plant>), HostError> {
+/// Any error of [`load`]; [`SnapshotFileError::Scenario`] for the scenario's own errors
+/// ([`Scenario::parse`], [`Scenario::build`]); [`SnapshotFileError::Core`] when the core
+/// refuses the state.
+pub fn resume(path: &Path) -> Result<(Scenario, Box<dyn Plant>), SnapshotFileError> {
     let (toml, core) = load(path)?;
     let name = path.display().to_string();
     let scenario = Scenario::parse(&toml, &format!("{name} (embedded scenario)"))?;

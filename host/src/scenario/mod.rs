@@ -41,7 +41,6 @@ pub use self::error::ScenarioError;
 use self::model::Override;
 pub use self::setting::{Memo, Setting};
 use self::spec::{KEYS, Spec, Value};
-use crate::HostError;
 use crate::contact_table::{self, Profile, TableOptions};
 use crate::plant::{self, Plant};
 use crate::show::{excerpt, num};
@@ -75,11 +74,11 @@ impl Scenario {
     ///
     /// An unknown name (with the nearest built-in), an unreadable file, or any error of
     /// [`Scenario::parse`].
-    pub fn resolve(name_or_file: &str) -> Result<Self, HostError> {
+    pub fn resolve(name_or_file: &str) -> Result<Self, ScenarioError> {
         if let Some(b) = builtin::find(name_or_file) {
             let s = Self::from_spec(&b.name, &b.note, b.spec, Vec::new())?;
             return match s.cross_check() {
-                Some(e) => Err(e.into()),
+                Some(e) => Err(e),
                 None => Ok(s),
             };
         }
@@ -102,12 +101,12 @@ impl Scenario {
             } else {
                 excerpt(name_or_file)
             };
-            return Err(ScenarioError::whole(&origin, what).into());
+            return Err(ScenarioError::whole(&origin, what));
         }
         let text = crate::limits::read_input_text(path).map_err(|e| {
             ScenarioError::whole(name_or_file, format!("cannot read the file: {e}"))
         })?;
-        Ok(Self::parse(&text, name_or_file)?)
+        Self::parse(&text, name_or_file)
     }
 
     /// Parses scenario TOML; `origin` names it in errors (a path or `builtin:NAME`).
@@ -350,7 +349,7 @@ impl Scenario {
     ///
     /// A profile that cannot be read or gives no table, or a [`ConfigError`] from core
     /// (a step above the stability limit names `step_s`).
-    pub fn build(&self) -> Result<Box<dyn Plant>, HostError> {
+    pub fn build(&self) -> Result<Box<dyn Plant>, ScenarioError> {
         self.build_on(&self.contact_table()?)
     }
 
@@ -361,7 +360,7 @@ impl Scenario {
     /// # Errors
     ///
     /// A profile that cannot be read or gives no table.
-    pub fn contact_table(&self) -> Result<ContactTable, HostError> {
+    pub fn contact_table(&self) -> Result<ContactTable, ScenarioError> {
         let wheel = Profile::wheel(&self.spec.wheel_profile)
             .map_err(|e| self.error_at("wheel_profile", e.to_string()))?;
         let [(left_key, left_spec), (right_key, right_spec)] = self.spec.rail_profiles();
@@ -377,7 +376,7 @@ impl Scenario {
             contact_table::build_per_rail(&wheel, &left, &right, &options)
                 .map_err(|e| self.error_at("wheel_profile", e.to_string()))?
                 .to_core()
-                .map_err(|e| self.error_at("wheel_profile", format!("{e:?}")).into())
+                .map_err(|e| self.error_at("wheel_profile", format!("{e:?}")))
         })
     }
 
@@ -392,17 +391,15 @@ impl Scenario {
     /// `window_bays` for another window.
     pub fn simulation<const M: usize>(
         &self,
-    ) -> Result<Simulation<M, { plant::WINDOW_BAYS - 1 }>, HostError> {
+    ) -> Result<Simulation<M, { plant::WINDOW_BAYS - 1 }>, ScenarioError> {
         if self.spec.modes != M {
-            return Err(self.error_at("modes", format!("not {M}")).into());
+            return Err(self.error_at("modes", format!("not {M}")));
         }
         if self.spec.window_bays != plant::WINDOW_BAYS {
-            return Err(self
-                .error_at("window_bays", format!("only {} here", plant::WINDOW_BAYS))
-                .into());
+            return Err(self.error_at("window_bays", format!("only {} here", plant::WINDOW_BAYS)));
         }
         let table = self.contact_table()?;
-        Simulation::new(self.params, &table).map_err(|e| self.config_error(&e).into())
+        Simulation::new(self.params, &table).map_err(|e| self.config_error(&e))
     }
 
     /// Builds the simulation from the parameters on a contact table of the scenario's
@@ -412,10 +409,10 @@ impl Scenario {
     /// # Errors
     ///
     /// A [`ConfigError`] from core, named by the key it concerns.
-    pub fn build_on(&self, table: &ContactTable) -> Result<Box<dyn Plant>, HostError> {
+    pub fn build_on(&self, table: &ContactTable) -> Result<Box<dyn Plant>, ScenarioError> {
         let built = plant::build(self.spec.modes, self.spec.window_bays, self.params, table)
             .ok_or_else(|| self.error_at("modes", "not a built size"))?;
-        built.map_err(|e| self.config_error(&e).into())
+        built.map_err(|e| self.config_error(&e))
     }
 
     fn config_error(&self, e: &ConfigError) -> ScenarioError {

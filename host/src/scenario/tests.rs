@@ -109,8 +109,7 @@ fn a_profile_per_rail_follows_the_curve_and_names_its_key() {
     )
     .unwrap();
     let e = match s.build() {
-        Err(crate::HostError::Scenario(e)) => e,
-        Err(e) => panic!("{e}"),
+        Err(e) => e,
         Ok(_) => panic!("built"),
     };
     assert_eq!(e.key.as_deref(), Some("rail_profile_low"), "{e}");
