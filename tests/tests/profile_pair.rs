@@ -10,7 +10,7 @@
 //!   how long the wagon ran on the lead-in. Not met at the default resolution; that test
 //!   is ignored with the numbers.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use railslip_tests::railslip_json;
 
@@ -41,34 +41,38 @@ fn scratch(name: &str) -> PathBuf {
     d
 }
 
-/// `railslip run` of paper-240m with the measured pair and `lead_in_m`, its summary.
-fn run_pair(name: &str, lead_in_m: f64) -> serde_json::Value {
-    let dir = scratch(name);
+/// A scenario file in `dir`: paper-240m named `name` with the measured pair and `keys`.
+fn pair_file(dir: &Path, name: &str, keys: &str) -> PathBuf {
     let file = dir.join("pair.toml");
-    let text = format!("name = \"{name}\"\n{PAIR}lead_in_m = {lead_in_m}\n");
-    std::fs::write(&file, text).unwrap();
+    std::fs::write(&file, format!("name = \"{name}\"\n{PAIR}{keys}")).unwrap();
+    file
+}
+
+/// The summary of `railslip run SCENARIO --quiet --out DIR/out`, plus `args`.
+fn summary(scenario: &Path, dir: &Path, args: &[&str]) -> serde_json::Value {
     let out = dir.join("out");
-    railslip_json(&[
+    let mut all = vec![
         "run",
-        file.to_str().unwrap(),
+        scenario.to_str().unwrap(),
         "--quiet",
         "--out",
         out.to_str().unwrap(),
-    ])
+    ];
+    all.extend_from_slice(args);
+    railslip_json(&all)
+}
+
+/// `railslip run` of paper-240m with the measured pair and `lead_in_m`, its summary.
+fn run_pair(name: &str, lead_in_m: f64) -> serde_json::Value {
+    let dir = scratch(name);
+    let file = pair_file(&dir, name, &format!("lead_in_m = {lead_in_m}\n"));
+    summary(&file, &dir, &[])
 }
 
 #[test]
 fn a_symmetric_pair_starts_from_the_full_equilibrium() {
     let dir = scratch("symmetric");
-    let s = railslip_json(&[
-        "run",
-        "paper-240m",
-        "--steps",
-        "10",
-        "--quiet",
-        "--out",
-        dir.join("out").to_str().unwrap(),
-    ]);
+    let s = summary(Path::new("paper-240m"), &dir, &["--steps", "10"]);
     assert_eq!(s["start"]["kind"], "equilibrium", "{}", s["start"]);
     assert!(s["start"]["held_force_n"].is_null());
 }
@@ -76,17 +80,8 @@ fn a_symmetric_pair_starts_from_the_full_equilibrium() {
 #[test]
 fn the_measured_pair_starts_released_and_reports_it() {
     let dir = scratch("released");
-    let file = dir.join("pair.toml");
-    std::fs::write(&file, format!("name = \"released\"\n{PAIR}")).unwrap();
-    let s = railslip_json(&[
-        "run",
-        file.to_str().unwrap(),
-        "--steps",
-        "10",
-        "--quiet",
-        "--out",
-        dir.join("out").to_str().unwrap(),
-    ]);
+    let file = pair_file(&dir, "released", "");
+    let s = summary(&file, &dir, &["--steps", "10"]);
     assert_eq!(s["start"]["kind"], "released", "{}", s["start"]);
     let f = s["start"]["held_force_n"].as_f64().unwrap();
     // A holding force, and one the wheelsets' creep can take up: below μ·W/8.
